@@ -10,6 +10,8 @@ function(suitkf_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+include(${PROJECT_SOURCE_DIR}/cmake/guest_test.cmake)
+
 add_subdirectory(estimator)
 add_subdirectory(drivers)
 if(SUITKF_HOST_TOOLS)

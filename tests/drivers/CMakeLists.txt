@@ -1,2 +1,5 @@
 suitkf_add_test(protocol_test SOURCES protocol_test.cpp LIBS suitkf::protocol LABELS unit)
 suitkf_add_test(sensors_test SOURCES sensors_test.cpp LIBS suitkf::sensors LABELS unit)
+if(SUITKF_LINUX_DRIVERS)
+  add_subdirectory(linux)
+endif()

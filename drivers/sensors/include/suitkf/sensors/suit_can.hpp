@@ -39,18 +39,14 @@
 
 #include <cstdint>
 
+#include "suitkf/hal/can_frame.hpp"
 #include "suitkf/sensors/sample.hpp"
 
 namespace suitkf {
 namespace sensors {
 
-struct CanFrame {
-  uint32_t id = 0;
-  uint8_t dlc = 0;
-  uint8_t data[8] = {};
-  bool extended = false;
-  bool rtr = false;
-};
+// The HAL owns the frame type; the decoders take it as it crosses the CAN port.
+using CanFrame = hal::CanFrame;
 
 namespace suit_can {
 
@@ -155,13 +151,13 @@ inline DecodeStatus encode_error(uint8_t node_id, NodeError error, uint8_t detai
 
 // ---- Decoder (controller side).
 //
-// Rejections, each with its own status: extended ids and ids outside our four ranges -> kBadId
+// Rejections, each with its own status: extended ids, controller error frames and ids outside our four ranges -> kBadId
 // (includes node id 0 in the heartbeat/orientation ranges); remote frames -> kUnsupported;
 // wrong dlc -> kBadDlc; |q| off by more than kUnitNormTolerance -> kNotUnit; unknown heartbeat
 // state or error code -> kOutOfRange. On any rejection *out is left untouched.
 inline DecodeStatus decode(const CanFrame& f, Message* out) {
   if (out == nullptr) return DecodeStatus::kBufferTooSmall;
-  if (f.extended || f.id > 0x7FF) return DecodeStatus::kBadId;
+  if (f.extended || f.error || f.id > 0x7FF) return DecodeStatus::kBadId;
   if (f.rtr) return DecodeStatus::kUnsupported;
   if (f.dlc > 8) return DecodeStatus::kBadDlc;
   Message m;

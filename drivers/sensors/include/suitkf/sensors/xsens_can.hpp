@@ -48,7 +48,7 @@ constexpr uint8_t kSampleTimeDlc = 4;
 constexpr uint32_t kSampleTimeUs = 100;  // 10 kHz ticks (mtidocs)
 
 inline DecodeStatus check_frame(const CanFrame& f, uint32_t id, uint8_t dlc) {
-  if (f.extended || f.id != id) return DecodeStatus::kBadId;
+  if (f.extended || f.error || f.id != id) return DecodeStatus::kBadId;
   if (f.rtr) return DecodeStatus::kUnsupported;
   if (f.dlc != dlc) return DecodeStatus::kBadDlc;
   return DecodeStatus::kOk;
