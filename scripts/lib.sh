@@ -5,8 +5,10 @@ BUILD="$ROOT/build/host"
 JOBS=$(nproc 2>/dev/null || echo 2)
 
 # Debian packages the build and the tests need.
-PACKAGES=(cmake g++ make libeigen3-dev libgtest-dev googletest
-  gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm)
+PACKAGES=(cmake g++ make pkg-config libeigen3-dev libgtest-dev googletest
+  gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
+  libusb-1.0-0-dev libhidapi-dev libserialport-dev umockdev libumockdev-dev
+  qemu-system-x86 busybox-static cpio kmod clang-14 libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
