@@ -7,5 +7,7 @@ namespace suitkf::cli {
 int run_edit(int argc, char** argv);
 int run_bench(int argc, char** argv);
 int run_figures(int argc, char** argv);
+int run_export(int argc, char** argv);
+int run_inspect(int argc, char** argv);
 
 }  // namespace suitkf::cli

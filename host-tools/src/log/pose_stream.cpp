@@ -55,10 +55,10 @@ PoseStream decode_pose_stream(const std::vector<Record>& records, uint8_t source
 }
 
 std::string describe(const PoseStream& s) {
-  return std::to_string(s.poses.size()) + " frames, " + std::to_string(s.gaps.size()) +
-         " gaps (" + std::to_string(s.missed_frames) + " missed), " +
-         std::to_string(s.duplicate_frames) + " duplicates, " + std::to_string(s.restarts) +
-         " restarts, " + std::to_string(s.undecodable) + " undecodable";
+  return std::to_string(s.poses.size()) + " frames, " + std::to_string(s.gaps.size()) + " gaps (" +
+         std::to_string(s.missed_frames) + " missed), " + std::to_string(s.duplicate_frames) +
+         " duplicates, " + std::to_string(s.restarts) + " restarts, " +
+         std::to_string(s.undecodable) + " undecodable";
 }
 
 }  // namespace suitkf::log

@@ -23,12 +23,13 @@ bool take_bulk_pair(const libusb_interface_descriptor& alt, VendorBulkInterface*
     if (in && candidate.in_endpoint == 0) {
       candidate.in_endpoint = ep.bEndpointAddress;
       candidate.in_max_packet_size = packet_size(ep);
-    } else if (!in && candidate.out_max_packet_size == 0) {
+    } else if (!in && candidate.out_endpoint == 0) {
       candidate.out_endpoint = ep.bEndpointAddress;
       candidate.out_max_packet_size = packet_size(ep);
     }
   }
-  if (candidate.in_endpoint == 0 || candidate.out_max_packet_size == 0) return false;
+  // Endpoint 0 is the control pipe, so 0 means "none found" for either direction.
+  if (candidate.in_endpoint == 0 || candidate.out_endpoint == 0) return false;
   *out = candidate;
   return true;
 }

@@ -4,7 +4,8 @@
 // every complete record is found again and a torn or corrupt one costs only itself.
 //
 //   file header (32 bytes): "SUITKFLG" | u16 version | u16 header size | u32 flags (0)
-//                           | u64 created, Unix microseconds | u32 reserved | u32 CRC-32C of bytes 0..27
+//                           | u64 created, Unix microseconds | u32 reserved | u32 CRC-32C of bytes
+//                           0..27
 //   record:  u32 sync 0x52464B53 ("SKFR") | u16 payload length | u8 type | u8 source
 //            | u64 host receive time, Unix microseconds | payload | u32 CRC-32C of length..payload
 // All little-endian.

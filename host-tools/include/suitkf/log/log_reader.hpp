@@ -14,9 +14,9 @@ namespace suitkf::log {
 struct ReadReport {
   uint64_t created_unix_us = 0;
   size_t records = 0;
-  size_t corrupt_records = 0;   // a sync word and a header, but the CRC failed or the length is bad
-  size_t skipped_bytes = 0;     // bytes between records that belonged to no valid record
-  size_t torn_tail_bytes = 0;   // an incomplete record at the end (the writer was killed mid-write)
+  size_t corrupt_records = 0;  // a sync word and a header, but the CRC failed or the length is bad
+  size_t skipped_bytes = 0;    // bytes between records that belonged to no valid record
+  size_t torn_tail_bytes = 0;  // an incomplete record at the end (the writer was killed mid-write)
 };
 
 struct ReadResult {

@@ -1,0 +1,89 @@
+// Suit-link helpers shared by the fuzz targets and the seed generator: message equality over the
+// member `type` names, and a set of valid messages (every type, every command code).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "suitkf/protocol/suit_link.hpp"
+
+namespace suitkf::fuzz {
+
+inline bool same_message(const protocol::Message& a, const protocol::Message& b) {
+  using protocol::MessageType;
+  if (a.type != b.type) return false;
+  switch (a.type) {
+    case MessageType::kDeviceHello:
+      return a.hello == b.hello;
+    case MessageType::kPoseFrame:
+      return a.pose == b.pose;
+    case MessageType::kDiagnostics:
+      return a.diagnostics == b.diagnostics;
+    case MessageType::kCommand:
+      return a.command == b.command;
+    case MessageType::kAck:
+      return a.ack == b.ack;
+  }
+  return false;
+}
+
+inline protocol::Message pose_message(uint32_t sequence, uint8_t segments) {
+  using namespace protocol;
+  Message m;
+  m.type = MessageType::kPoseFrame;
+  m.pose.sequence = sequence;
+  m.pose.timestamp_us = 1000000ull * sequence + 4167;
+  m.pose.root_position_mm[0] = -1234;
+  m.pose.root_position_mm[1] = 0;  // zeros exercise COBS blocks
+  m.pose.root_position_mm[2] = 987;
+  m.pose.flags = kPoseRootPositionValid;
+  m.pose.segment_count = segments;
+  for (uint8_t i = 0; i < segments; ++i) {
+    m.pose.segments[i].q_world_segment_q14[0] = static_cast<int16_t>(kQ14One - 3 * i);
+    m.pose.segments[i].q_world_segment_q14[1] = static_cast<int16_t>(-100 * i);
+    m.pose.segments[i].q_world_segment_q14[2] = 0;
+    m.pose.segments[i].q_world_segment_q14[3] = static_cast<int16_t>(7 * i);
+    m.pose.segments[i].status = static_cast<SegmentStatus>(i % kSegmentStatusCount);
+  }
+  return m;
+}
+
+inline std::vector<protocol::Message> sample_messages() {
+  using namespace protocol;
+  std::vector<Message> all;
+  Message hello;
+  hello.type = MessageType::kDeviceHello;
+  hello.hello = {1, 2, 300, 0x0405, {}, 0xDEADBEEF, 23, 240};
+  std::memcpy(hello.hello.board_name, "stm32f405", 9);
+  all.push_back(hello);
+  all.push_back(pose_message(7, 23));
+  all.push_back(pose_message(8, 0));
+  all.push_back(pose_message(9, kMaxSegments));
+  Message diag;
+  diag.type = MessageType::kDiagnostics;
+  diag.diagnostics = {0xFFFFFFFFFFull, 23987, 12, 34, 410, 655, 3, 1};
+  all.push_back(diag);
+  const Command commands[] = {
+      {1, CommandCode::kStart},
+      {2, CommandCode::kStop},
+      {3, CommandCode::kSetUncertainty, 5, 0.005f},
+      {4, CommandCode::kSetConstraintWeight, kAllSegments, 2.5f},
+      {5, CommandCode::kCalibrateMounting, 0, 0.0f, CalibrationPose::kTPose},
+      {0xFFFF, CommandCode::kRebootToBootloader, 0, 0.0f, CalibrationPose::kNPose,
+       kBootloaderMagic},
+  };
+  for (const Command& c : commands) {
+    Message m;
+    m.type = MessageType::kCommand;
+    m.command = c;
+    all.push_back(m);
+  }
+  Message ack;
+  ack.type = MessageType::kAck;
+  ack.ack = {0xBEEF, CommandCode::kCalibrateMounting, AckResult::kFailed};
+  all.push_back(ack);
+  return all;
+}
+
+}  // namespace suitkf::fuzz
