@@ -10,7 +10,7 @@ function(suitkf_link_umockdev target)
                       "LINKER:-lumockdev-preload" "LINKER:--pop-state")
 endfunction()
 
-foreach(transport can serial usb hid)
+foreach(transport can serial usb hid tcp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${transport}/CMakeLists.txt)
     add_subdirectory(${transport})
   endif()
