@@ -11,3 +11,7 @@ suitkf_add_test(clip_splice_test SOURCES clip_splice_test.cpp LIBS suitkf::edit 
 suitkf_add_test(joint_file_test SOURCES joint_file_test.cpp LIBS suitkf::io LABELS unit)
 suitkf_add_test(log_test SOURCES log_test.cpp LIBS suitkf::log LABELS unit)
 suitkf_add_test(log_export_test SOURCES log_export_test.cpp LIBS suitkf::log LABELS unit)
+if(SUITKF_LINUX_DRIVERS)
+  suitkf_add_test(link_session_test SOURCES link_session_test.cpp
+                  LIBS suitkf::logger suitkf::linux_tcp LABELS unit)
+endif()

@@ -1,0 +1,4 @@
+add_library(suitkf_logger link_session.cpp)
+add_library(suitkf::logger ALIAS suitkf_logger)
+target_include_directories(suitkf_logger PUBLIC ${PROJECT_SOURCE_DIR}/host-tools/include)
+target_link_libraries(suitkf_logger PUBLIC suitkf::log suitkf::hal suitkf::protocol)
