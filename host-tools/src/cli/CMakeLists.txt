@@ -1,3 +1,8 @@
 add_executable(suitkf main.cpp args.cpp cmd_edit.cpp cmd_bench.cpp cmd_figures.cpp cmd_export.cpp)
 target_compile_definitions(suitkf PRIVATE SUITKF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(suitkf PRIVATE suitkf::edit suitkf::metrics suitkf::bench suitkf::io suitkf::plot suitkf::log)
+if(TARGET suitkf::logger)
+  target_sources(suitkf PRIVATE cmd_log.cpp)
+  target_link_libraries(suitkf PRIVATE suitkf::logger)
+  target_compile_definitions(suitkf PRIVATE SUITKF_HAVE_LOGGER)
+endif()

@@ -15,6 +15,8 @@ constexpr const char* kUsage =
     "                          the paper's figures 4-6 (SVG) and the constraint figures\n"
     "  bench estimator [--json] [--frames N]\n"
     "                          measure the estimator against dense and monolithic baselines\n"
+    "  log -o LOG [--device SPEC]...\n"
+    "                          stream controllers into a crash-safe log\n"
     "  export LOG -o OUT.bvh|OUT.csv\n"
     "                          a suitkf log as BVH or CSV\n"
     "  inspect LOG             records, corruption and missed frames of a suitkf log\n"
@@ -31,6 +33,9 @@ int main(int argc, char** argv) {
   if (std::strcmp(command, "edit") == 0) return suitkf::cli::run_edit(argc - 2, argv + 2);
   if (std::strcmp(command, "bench") == 0) return suitkf::cli::run_bench(argc - 2, argv + 2);
   if (std::strcmp(command, "figures") == 0) return suitkf::cli::run_figures(argc - 2, argv + 2);
+#ifdef SUITKF_HAVE_LOGGER
+  if (std::strcmp(command, "log") == 0) return suitkf::cli::run_log(argc - 2, argv + 2);
+#endif
   if (std::strcmp(command, "export") == 0) return suitkf::cli::run_export(argc - 2, argv + 2);
   if (std::strcmp(command, "inspect") == 0) return suitkf::cli::run_inspect(argc - 2, argv + 2);
   std::fprintf(stderr, "suitkf: unknown command '%s'\n%s", command, kUsage);

@@ -82,6 +82,7 @@ bool LogWriter::open(const std::string& path, const WriterOptions& options, std:
 }
 
 bool LogWriter::append(const Record& record, std::string* error) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (fd_ < 0) {
     *error = "log is not open";
     return false;
@@ -96,7 +97,7 @@ bool LogWriter::append(const Record& record, std::string* error) {
   const uint64_t now = monotonic_ms();
   if (now - last_sync_ms_ >= options_.sync_interval_ms) {
     last_sync_ms_ = now;
-    return sync(error);
+    return sync_locked(error);
   }
   return true;
 }
@@ -122,6 +123,11 @@ bool LogWriter::append_event(uint8_t source, uint64_t host_time_us, const std::s
 }
 
 bool LogWriter::sync(std::string* error) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return sync_locked(error);
+}
+
+bool LogWriter::sync_locked(std::string* error) {
   if (fd_ >= 0 && ::fdatasync(fd_) != 0) {
     *error = std::string("log fdatasync failed: ") + std::strerror(errno);
     return false;
@@ -130,8 +136,9 @@ bool LogWriter::sync(std::string* error) {
 }
 
 bool LogWriter::close(std::string* error) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (fd_ < 0) return true;
-  const bool synced = sync(error);
+  const bool synced = sync_locked(error);
   const bool closed = ::close(fd_) == 0;
   fd_ = -1;
   if (!closed && synced) *error = std::string("log close failed: ") + std::strerror(errno);

@@ -1,9 +1,11 @@
 // Appends records to a suitkf log. One write() per record on an O_APPEND descriptor, so that a
 // killed process leaves only whole records behind it (the kernel keeps what write() accepted);
-// fdatasync() at most every `sync_interval_ms` bounds what a power cut can take.
+// fdatasync() at most every `sync_interval_ms` bounds what a power cut can take. Thread-safe:
+// several suits' sessions may append to one log.
 #pragma once
 
 #include <cstdint>
+#include <mutex>
 #include <string>
 
 #include "suitkf/log/log_format.hpp"
@@ -37,6 +39,9 @@ class LogWriter {
   uint64_t records_written() const { return records_; }
 
  private:
+  bool sync_locked(std::string* error);
+
+  std::mutex mutex_;
   int fd_ = -1;
   WriterOptions options_;
   uint64_t last_sync_ms_ = 0;
