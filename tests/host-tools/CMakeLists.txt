@@ -15,3 +15,4 @@ if(SUITKF_LINUX_DRIVERS)
   suitkf_add_test(link_session_test SOURCES link_session_test.cpp
                   LIBS suitkf::logger suitkf::linux_tcp LABELS unit)
 endif()
+suitkf_add_test(sensor_model_test SOURCES sensor_model_test.cpp LIBS suitkf::sim LABELS unit)
