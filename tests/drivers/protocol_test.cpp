@@ -478,5 +478,29 @@ TEST(FrameDecoder, RandomBytesNeverCrashAndGoodFramesStillDecodeAfterward) {
   }
 }
 
+// Found by fuzz_suit_link_stream (tests/fuzz): 323 bytes of complete COBS blocks (decoding to 323
+// bytes, one more than a frame can hold) and then a code byte that announces bytes that never
+// come. COBS framing is checked first (suit_link.hpp), so both decoders must call it truncated;
+// decode_cobs_frame used to run out of its 322-byte buffer first and say kFrameTooLong.
+TEST(FrameDecoder, PureAndStreamingDecodersAgreeOnATruncatedOverlongFrame) {
+  Bytes piece;
+  for (int block = 0; block < 4; ++block) {
+    piece.push_back(0x41);  // 64 data bytes and an implied zero
+    piece.insert(piece.end(), 64, 0x5A);
+  }
+  piece.push_back(0x3F);  // 62 data bytes and an implied zero
+  piece.insert(piece.end(), 62, 0x5A);
+  piece.push_back(0x05);  // announces 4 bytes; none follow
+  ASSERT_EQ(piece.size(), kMaxEncodedFrameSize);
+  Message out;
+  EXPECT_EQ(decode_cobs_frame(view(piece), out), Status::kCobsTruncated);
+  Collector c;
+  Bytes wire = piece;
+  wire.push_back(0);
+  c.push(wire);
+  EXPECT_EQ(c.decoder.last_error(), Status::kCobsTruncated);
+  EXPECT_EQ(c.decoder.stats().error_count(Status::kCobsTruncated), 1u);
+}
+
 }  // namespace
 }  // namespace suitkf::protocol

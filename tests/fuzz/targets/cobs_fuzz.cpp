@@ -31,7 +31,8 @@ using Bytes = std::vector<uint8_t>;
 void check_encode(const Bytes& data) {
   const size_t max = cobs_max_encoded_size(data.size());
   Bytes enc(max);
-  const CobsResult e = cobs_encode(ConstByteSpan(data.data(), data.size()), ByteSpan(enc.data(), max));
+  const CobsResult e =
+      cobs_encode(ConstByteSpan(data.data(), data.size()), ByteSpan(enc.data(), max));
   FUZZ_CHECK(e.status == CobsStatus::kOk);
   FUZZ_CHECK(e.size >= 1 && e.size <= max);
   enc.resize(e.size);
@@ -42,18 +43,20 @@ void check_encode(const Bytes& data) {
       cobs_encode(ConstByteSpan(data.data(), data.size()), ByteSpan(small.data(), small.size()));
   FUZZ_CHECK(s.status == CobsStatus::kOutputTooSmall && s.size == 0);
   Bytes back(data.size());
-  const CobsResult d = cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(back.data(), back.size()));
+  const CobsResult d =
+      cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(back.data(), back.size()));
   FUZZ_CHECK(d.status == CobsStatus::kOk && d.size == data.size());
   FUZZ_CHECK(back == data);
 }
 
 void check_decode(const Bytes& enc) {
   Bytes out(enc.size());
-  const CobsResult d = cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(out.data(), out.size()));
+  const CobsResult d =
+      cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(out.data(), out.size()));
   // In place gives the same answer (FrameDecoder decodes in place).
   Bytes inplace = enc;
-  const CobsResult p =
-      cobs_decode(ConstByteSpan(inplace.data(), inplace.size()), ByteSpan(inplace.data(), inplace.size()));
+  const CobsResult p = cobs_decode(ConstByteSpan(inplace.data(), inplace.size()),
+                                   ByteSpan(inplace.data(), inplace.size()));
   FUZZ_CHECK(p.status == d.status && p.size == d.size);
   if (d.status != CobsStatus::kOk) {
     FUZZ_CHECK(d.size == 0);
@@ -64,15 +67,18 @@ void check_decode(const Bytes& enc) {
   out.resize(d.size);
   // Exactly d.size bytes of output suffice, one fewer does not.
   Bytes exact(d.size);
-  FUZZ_CHECK(cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(exact.data(), exact.size()))
-                 .status == CobsStatus::kOk);
+  FUZZ_CHECK(
+      cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(exact.data(), exact.size()))
+          .status == CobsStatus::kOk);
   if (d.size > 0) {
     Bytes fewer(d.size - 1);
-    FUZZ_CHECK(cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(fewer.data(), fewer.size()))
-                   .status == CobsStatus::kOutputTooSmall);
+    FUZZ_CHECK(
+        cobs_decode(ConstByteSpan(enc.data(), enc.size()), ByteSpan(fewer.data(), fewer.size()))
+            .status == CobsStatus::kOutputTooSmall);
   }
   Bytes re(cobs_max_encoded_size(out.size()));
-  const CobsResult e = cobs_encode(ConstByteSpan(out.data(), out.size()), ByteSpan(re.data(), re.size()));
+  const CobsResult e =
+      cobs_encode(ConstByteSpan(out.data(), out.size()), ByteSpan(re.data(), re.size()));
   FUZZ_CHECK(e.status == CobsStatus::kOk);
   re.resize(e.size);
   if (re != enc) {

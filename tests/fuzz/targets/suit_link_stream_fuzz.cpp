@@ -81,11 +81,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     size_t zeros = 0;
     for (uint8_t b : piece) zeros += b == kFrameDelimiter;
     size_t calls = 0;
-    const size_t delivered = decoder.push(ConstByteSpan(piece.data(), piece.size()),
-                                          [&](const Message& m) {
-                                            ++calls;
-                                            got.push_back(m);
-                                          });
+    const size_t delivered =
+        decoder.push(ConstByteSpan(piece.data(), piece.size()), [&](const Message& m) {
+          ++calls;
+          got.push_back(m);
+        });
     FUZZ_CHECK(delivered == calls);
     FUZZ_CHECK(delivered <= zeros);
     at += n;

@@ -698,11 +698,13 @@ inline Status decode_frame(ConstByteSpan frame, Message& out) {
   return Status::kOk;
 }
 
-// Decodes one wire frame without its 0x00 delimiter (COBS, then decode_frame). Uses kMaxFrameSize
-// bytes of stack.
+// Decodes one wire frame without its 0x00 delimiter (COBS, then decode_frame). Uses
+// kMaxEncodedFrameSize bytes of stack: COBS output is shorter than its input, so the whole frame
+// is COBS-checked before its size is, and a truncated frame is kCobsTruncated, as FrameDecoder
+// (which decodes in place) reports it, even when it would also be too long.
 inline Status decode_cobs_frame(ConstByteSpan encoded, Message& out) {
   if (encoded.size() > kMaxEncodedFrameSize) return Status::kFrameTooLong;
-  uint8_t frame[kMaxFrameSize];
+  uint8_t frame[kMaxEncodedFrameSize];
   const CobsResult c = cobs_decode(encoded, ByteSpan(frame));
   if (c.status != CobsStatus::kOk) return link_detail::map_cobs(c.status);
   return decode_frame(ConstByteSpan(frame, c.size), out);
