@@ -57,6 +57,7 @@ function(suitkf_add_guest_test)
   set_tests_properties(${G_NAME} PROPERTIES LABELS "guest;${G_LABELS}"
                                             FIXTURES_REQUIRED suitkf_guest_kernel
                                             TIMEOUT ${ctest_timeout})
-  # Deferred, so that PROGRAM may be defined after this call in the same directory.
-  cmake_language(DEFER CALL add_dependencies ${G_PROGRAM} guest_peers)
+  # Deferred, so that PROGRAM may be defined after this call in the same directory (EVAL: a
+  # deferred call would read its variables only when it runs).
+  cmake_language(EVAL CODE "cmake_language(DEFER CALL add_dependencies [[${G_PROGRAM}]] guest_peers)")
 endfunction()

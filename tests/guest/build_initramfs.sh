@@ -14,7 +14,7 @@ die() {
 }
 
 here=$(cd "$(dirname "$0")" && pwd)
-kroot= out= marker= peers=
+kroot='' out='' marker='' peers=''
 files=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -27,14 +27,15 @@ while [ $# -gt 0 ]; do
     *) die "unknown option $1" ;;
   esac
 done
-[ -n "$kroot" ] && [ -n "$out" ] && [ -n "$marker" ] && [ -n "$peers" ] && [ $# -ge 1 ] ||
+if [ -z "$kroot" ] || [ -z "$out" ] || [ -z "$marker" ] || [ -z "$peers" ] || [ $# -lt 1 ]; then
   die "usage: $0 --kernel KROOT --out INITRD --marker TOKEN --peers PEERS -- PROGRAM [ARGS...]"
+fi
 program=$1
 shift
 
 busybox=/bin/busybox
 [ -x "$busybox" ] || die "$busybox is missing (package busybox-static)"
-ldd "$busybox" 2>&1 | grep -q 'not a dynamic executable' ||
+case $(ldd "$busybox" 2>&1 || true) in *"not a dynamic executable"*) ;; *) false ;; esac ||
   die "$busybox is dynamically linked: install busybox-static"
 command -v cpio >/dev/null || die "cpio is missing (package cpio)"
 [ -f "$kroot/modules.load" ] || die "no kernel in $kroot (the guest_kernel_fetch test sets it up)"

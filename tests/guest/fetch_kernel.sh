@@ -15,6 +15,17 @@ die() {
   exit 1
 }
 
+# The first existing path of a glob's expansion, or nothing.
+first_match() {
+  for f in "$@"; do
+    if [ -e "$f" ]; then
+      echo "$f"
+      return 0
+    fi
+  done
+  return 0
+}
+
 [ $# -eq 1 ] || die "usage: $0 GUEST_DIR"
 guest_dir=$1
 cache=$guest_dir/cache
@@ -44,20 +55,20 @@ version=${package#linux-image-}
 root=$kernels/$version
 
 if [ ! -f "$root/modules.load" ]; then
-  deb=$(ls "$cache/${package}"_*.deb 2>/dev/null | head -n 1 || true)
+  deb=$(first_match "$cache/${package}"_*.deb)
   if [ -z "$deb" ]; then
     echo "guest_kernel_fetch: downloading $package"
     # apt-get download writes into the current folder; _apt cannot write to the build tree,
     # so apt falls back to downloading as root and says so: that warning is expected.
     (cd "$cache" && apt-get download -q "$package" 2>&1 | grep -v '^W: Download is performed unsandboxed') ||
       true
-    deb=$(ls "$cache/${package}"_*.deb 2>/dev/null | head -n 1 || true)
+    deb=$(first_match "$cache/${package}"_*.deb)
     [ -n "$deb" ] || die "apt-get download $package failed (no network or no apt source?)"
   fi
   rm -rf "$root.tmp"
   mkdir -p "$root.tmp"
   dpkg -x "$deb" "$root.tmp/x" || die "dpkg -x $deb failed"
-  vmlinuz=$(ls "$root.tmp"/x/boot/vmlinuz-* 2>/dev/null | head -n 1 || true)
+  vmlinuz=$(first_match "$root.tmp"/x/boot/vmlinuz-*)
   [ -n "$vmlinuz" ] || die "$deb has no boot/vmlinuz-*"
   modules=$root.tmp/x/lib/modules/$version
   [ -d "$modules" ] || die "$deb has no lib/modules/$version"

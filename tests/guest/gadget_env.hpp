@@ -29,11 +29,16 @@ inline constexpr const char* kAcmHostPath = "/dev/ttyACM0";
 // as an input report. GET_REPORT(feature) is answered by the kernel's f_hid (zeros in 6.1).
 inline constexpr uint16_t kHidUsagePage = 0xFF00;
 inline constexpr size_t kHidReportSize = 64;
-// ffs.vendor: one interface of class 0xFF (vendor), bulk OUT 0x01 and bulk IN 0x81 (64 bytes at
+// ffs.vendor: one interface of class 0xFF (vendor), bulk IN 0x81 and bulk OUT 0x02 (64 bytes at
 // full speed, 512 at high speed). The peer echoes every OUT transfer back on IN.
+// Why OUT is 0x02: the host sees the addresses dummy_hcd's endpoints have, in the order autoconfig
+// hands them out: the first bulk IN is ep1in (0x81), so ffs.vendor binds first; its OUT is then
+// ep2out, because ep1out comes after ep2out, ep7out and ep12out in the driver's list. Asking for
+// 0x01 with FUNCTIONFS_VIRTUAL_ADDR makes 6.1's f_fs fail SET_CONFIGURATION (-EIO). Drivers find
+// the endpoints from the vendor interface's descriptors anyway.
 inline constexpr uint8_t kVendorInterfaceClass = 0xFF;
-inline constexpr uint8_t kBulkOutEndpoint = 0x01;
 inline constexpr uint8_t kBulkInEndpoint = 0x81;
+inline constexpr uint8_t kGuestBulkOutEndpoint = 0x02;
 // The UART path: /dev/ttyS1 is a 16550 of the guest machine whose far end echoes every byte.
 inline constexpr const char* kUartPath = "/dev/ttyS1";
 // SocketCAN: vcan0 is up, with nobody else on it.

@@ -13,18 +13,20 @@ mkdir -p /dev/pts && mount -t devpts devpts /dev/pts
 
 MARK=$(cat /test/marker)
 finish() {
+  echo
   echo "$MARK status=$1"
   sync
   poweroff -f
 }
 fail() {
+  echo
   echo "$MARK setup-failed: $*"
   dmesg | tail -n 30
   finish 125
 }
 # wait_for SECONDS CONDITION...: polls every 50 ms.
 wait_for() {
-  local n=$(($1 * 20))
+  n=$(($1 * 20))
   shift
   while ! "$@"; do
     n=$((n - 1))
@@ -49,6 +51,10 @@ echo 0x1209 >"$G/idVendor"
 echo 0x0001 >"$G/idProduct"
 echo 0x0100 >"$G/bcdDevice"
 echo 0x0200 >"$G/bcdUSB"
+# Miscellaneous / common class / interface association: a composite device with CDC-ACM.
+echo 0xEF >"$G/bDeviceClass"
+echo 0x02 >"$G/bDeviceSubClass"
+echo 0x01 >"$G/bDeviceProtocol"
 mkdir -p "$G/strings/0x409"
 echo suitkf >"$G/strings/0x409/manufacturer"
 echo "suitkf guest gadget" >"$G/strings/0x409/product"
@@ -66,15 +72,17 @@ echo 64 >"$G/functions/hid.usb0/report_length"
 printf '\x06\x00\xff\x09\x01\xa1\x01\x15\x00\x26\xff\x00\x75\x08\x95\x40\x09\x01\x81\x02\x95\x40\x09\x01\x91\x02\xc0' \
   >"$G/functions/hid.usb0/report_desc"
 mkdir "$G/functions/ffs.vendor" || fail "ffs function"
-for f in acm.usb0 hid.usb0 ffs.vendor; do
+# ffs.vendor first: it binds first and so gets bulk IN 0x81 (peers/ffs_descriptors.hpp).
+for f in ffs.vendor acm.usb0 hid.usb0; do
   ln -s "$G/functions/$f" "$G/configs/c.1/" || fail "link $f"
 done
 
-# FunctionFS binds only once its peer has written the descriptors: ep1 appears then.
+# FunctionFS binds only once its peer has written the descriptors: ep1 and ep2 appear then.
 mkdir -p /dev/ffs-vendor
 mount -t functionfs vendor /dev/ffs-vendor || fail "mount functionfs"
 /test/guest_peers ffs /dev/ffs-vendor &
-wait_for 5 test -e /dev/ffs-vendor/ep1 || fail "the FunctionFS peer wrote no descriptors"
+wait_for 5 test -e /dev/ffs-vendor/ep2 ||
+  fail "the FunctionFS peer wrote no descriptors (/dev/ffs-vendor has: $(ls /dev/ffs-vendor))"
 
 echo dummy_udc.0 >"$G/UDC" || fail "bind dummy_udc.0"
 /test/guest_peers acm /dev/ttyGS0 &
@@ -97,6 +105,7 @@ wait_for 10 usb_device_present || fail "no 1209:0001 in /dev/bus/usb"
 
 set --
 while IFS= read -r a; do set -- "$@" "$a"; done </test/args
-cd /tmp
+cd /tmp || fail "cd /tmp"
+echo "guest: ready after $(cut -d' ' -f1 /proc/uptime) s of guest uptime; running $(cat /test/program)"
 "$(cat /test/program)" "$@"
 finish $?

@@ -13,7 +13,7 @@ die() {
 }
 
 here=$(cd "$(dirname "$0")" && pwd)
-kernels= work= peers= timeout_s=60
+kernels='' work='' peers='' timeout_s=60
 files=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -26,13 +26,15 @@ while [ $# -gt 0 ]; do
     *) die "unknown option $1" ;;
   esac
 done
-[ -n "$kernels" ] && [ -n "$work" ] && [ -n "$peers" ] && [ $# -ge 1 ] ||
+if [ -z "$kernels" ] || [ -z "$work" ] || [ -z "$peers" ] || [ $# -lt 1 ]; then
   die "usage: $0 --kernel-dir DIR --work DIR --peers PEERS [--timeout S] -- PROGRAM [ARGS...]"
+fi
 
 qemu=$(command -v qemu-system-x86_64) || die "qemu-system-x86_64 is missing (package qemu-system-x86)"
 kroot=$kernels/current
-[ -e "$kroot/vmlinuz" ] && [ -f "$kroot/modules.load" ] ||
+if [ ! -e "$kroot/vmlinuz" ] || [ ! -f "$kroot/modules.load" ]; then
   die "no guest kernel in $kroot: the guest_kernel_fetch test did not run or failed"
+fi
 
 rm -rf "$work"
 mkdir -p "$work"
@@ -56,11 +58,15 @@ qemu_status=${PIPESTATUS[0]}
 elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
 echo "run_guest: guest ran ${elapsed}s (qemu status $qemu_status)"
 
-results=$(tr -d '\r' <"$console" | grep -a "^$marker ")
+# The marker may follow other output on its line (the firmware's escape codes, a program's
+# unfinished line): take the text from the marker on.
+results=$(tr -d '\r' <"$console" | grep -ao "$marker .*")
 line=$(grep -a " status=" <<<"$results" | tail -n 1)
 setup=$(grep -a " setup-failed: " <<<"$results" | tail -n 1)
 if [ -z "$line" ]; then
-  [ "$qemu_status" -eq 124 ] && die "timed out after ${timeout_s}s: the guest printed no result"
+  case $qemu_status in
+    124 | 137) die "timed out after ${timeout_s}s: the guest printed no result" ;;
+  esac
   die "the guest stopped (qemu status $qemu_status) without printing a result"
 fi
 [ -z "$setup" ] || echo "run_guest: FAILED: guest setup: ${setup#* setup-failed: }" >&2

@@ -1,11 +1,12 @@
 // The acm peer: /dev/ttyGS0 echoes every byte. The gadget tty starts in canonical mode (a read
 // would wait for a newline), so it is put in raw mode at every open. An unbind hangs the tty up
 // (read returns 0 or EIO): reopen it.
-#include <cerrno>
 #include <fcntl.h>
 #include <poll.h>
 #include <termios.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include "peers.hpp"
 

@@ -1,10 +1,12 @@
 // What the FunctionFS peer writes to ep0 (the kernel's Documentation/usb/functionfs.rst and
-// include/uapi/linux/usb/functionfs.h): one vendor-class interface with bulk OUT 0x01 and bulk
-// IN 0x81, at full speed (64-byte packets) and high speed (512), and its one string.
+// include/uapi/linux/usb/functionfs.h): one vendor-class interface with a bulk OUT and a bulk IN
+// endpoint, at full speed (64-byte packets) and high speed (512), and its one string.
 //
-// FUNCTIONFS_VIRTUAL_ADDR keeps 0x01/0x81 in what the host sees whatever hardware endpoints the
-// UDC gives the function; /init links this function first into the configuration so that no
-// other function's endpoint gets those numbers (dummy_hcd routes by the enabled descriptor).
+// The host sees the addresses the UDC assigns, not the ones written here. /init binds this
+// function first, so dummy_hcd gives it its first bulk IN, ep1in-bulk (0x81), and its first bulk
+// OUT, ep2out-bulk (0x02): see kVendorBulkOutOnDummyHcd in gadget_env.hpp for why 0x01 cannot be
+// had. FUNCTIONFS_VIRTUAL_ADDR would show the written numbers, but 6.1's f_fs then fails
+// SET_CONFIGURATION (config_ep_by_speed looks the descriptor up by the hardware address: -EIO).
 #pragma once
 
 #include <endian.h>
@@ -51,7 +53,7 @@ inline VendorInterfaceDescriptors vendor_interface(unsigned packet) {
     ep->bmAttributes = USB_ENDPOINT_XFER_BULK;
     ep->wMaxPacketSize = htole16(packet);
   }
-  d.bulk_out.bEndpointAddress = 0x01 | USB_DIR_OUT;
+  d.bulk_out.bEndpointAddress = 0x02 | USB_DIR_OUT;
   d.bulk_in.bEndpointAddress = 0x01 | USB_DIR_IN;
   return d;
 }
@@ -60,7 +62,7 @@ inline FfsDescriptors ffs_descriptors() {
   FfsDescriptors d{};
   d.header.magic = htole32(FUNCTIONFS_DESCRIPTORS_MAGIC_V2);
   d.header.length = htole32(sizeof d);
-  d.header.flags = htole32(FUNCTIONFS_HAS_FS_DESC | FUNCTIONFS_HAS_HS_DESC | FUNCTIONFS_VIRTUAL_ADDR);
+  d.header.flags = htole32(FUNCTIONFS_HAS_FS_DESC | FUNCTIONFS_HAS_HS_DESC);
   d.fs_count = htole32(3);
   d.hs_count = htole32(3);
   d.fs = vendor_interface(kFullSpeedBulkPacket);

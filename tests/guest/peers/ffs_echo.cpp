@@ -1,13 +1,19 @@
-// The FunctionFS peer: descriptors and strings to ep0 (then the UDC may be bound), a thread that
-// echoes bulk OUT (ep1) to bulk IN (ep2), and ep0's events served on the main thread. While the
-// gadget is unbound or disabled the endpoint files fail (ESHUTDOWN) or block: the echo thread
-// pauses and reopens them, so an unplug/replug needs nothing from this side.
-#include <cerrno>
-#include <cstdio>
+// The FunctionFS peer: descriptors and strings to ep0 (then the UDC may be bound), ep0's events
+// served on the main thread, and the echo: one thread reads bulk OUT (ep1) into a queue, another
+// writes the queue to bulk IN (ep2). Two threads, because a host sends a whole transfer before it
+// reads the echo: a peer blocked writing IN would stop reading OUT and both sides would wait.
+// While the gadget is unbound or disabled the endpoint files fail (ESHUTDOWN) or block: the
+// threads pause and reopen them, and a disable drops what was queued (a cable pull loses it too).
 #include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
 #include <string>
 #include <thread>
-#include <unistd.h>
+#include <vector>
 
 #include "ffs_descriptors.hpp"
 #include "peers.hpp"
@@ -15,24 +21,59 @@
 namespace suitkf::guest_peers {
 namespace {
 
-// Read one high-speed packet at a time: a transfer whose length is a multiple of the packet
-// size ends without a short packet, and a larger read would wait for more data forever. Each
-// chunk goes straight back, so the host's IN transfer ends where its OUT transfer ended.
-void echo_bulk(const std::string& dir) {
-  const std::string out_path = dir + "/ep1";
-  const std::string in_path = dir + "/ep2";
+class ChunkQueue {
+ public:
+  void push(std::vector<unsigned char> chunk) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    chunks_.push_back(std::move(chunk));
+    ready_.notify_one();
+  }
+  std::vector<unsigned char> pop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ready_.wait(lock, [this] { return !chunks_.empty(); });
+    std::vector<unsigned char> chunk = std::move(chunks_.front());
+    chunks_.pop_front();
+    return chunk;
+  }
+  void clear() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    chunks_.clear();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::deque<std::vector<unsigned char>> chunks_;
+};
+
+// Reads one high-speed packet at a time: a transfer that is a whole number of packets ends
+// without a short packet, and a larger read would wait for data that never comes. A
+// zero-length read is the host's ZLP ending such a transfer: it is queued (and echoed) too, so
+// the host's IN transfer ends where its OUT transfer ended.
+void read_bulk_out(const std::string& path, ChunkQueue& queue) {
   unsigned char buf[kHighSpeedBulkPacket];
   for (;;) {
-    const int out_fd = ::open(out_path.c_str(), O_RDWR);
-    const int in_fd = ::open(in_path.c_str(), O_RDWR);
-    while (out_fd >= 0 && in_fd >= 0) {
-      const ssize_t n = ::read(out_fd, buf, sizeof buf);
+    const int fd = ::open(path.c_str(), O_RDWR);
+    while (fd >= 0) {
+      const ssize_t n = ::read(fd, buf, sizeof buf);
       if (n < 0 && errno == EINTR) continue;
       if (n < 0) break;  // ESHUTDOWN: unbound or disabled
-      if (::write(in_fd, buf, static_cast<size_t>(n)) < 0 && errno != ESHUTDOWN) break;
+      queue.push(std::vector<unsigned char>(buf, buf + n));
     }
-    if (out_fd >= 0) ::close(out_fd);
-    if (in_fd >= 0) ::close(in_fd);
+    if (fd >= 0) ::close(fd);
+    pause_ms(20);
+  }
+}
+
+void write_bulk_in(const std::string& path, ChunkQueue& queue) {
+  for (;;) {
+    const int fd = ::open(path.c_str(), O_RDWR);
+    while (fd >= 0) {
+      const std::vector<unsigned char> chunk = queue.pop();
+      // Dropped when the gadget goes away under the write, as on a real unplug.
+      if (::write(fd, chunk.data(), chunk.size()) < 0 && errno != ESHUTDOWN) break;
+    }
+    if (fd >= 0) ::close(fd);
     pause_ms(20);
   }
 }
@@ -66,7 +107,9 @@ int run_ffs_echo(const char* ffs_dir) {
     report_errno("ffs", "write strings");
     return 1;
   }
-  std::thread(echo_bulk, dir).detach();
+  static ChunkQueue queue;  // lives as long as the detached threads
+  std::thread(read_bulk_out, dir + "/ep1", std::ref(queue)).detach();
+  std::thread(write_bulk_in, dir + "/ep2", std::ref(queue)).detach();
   for (;;) {
     usb_functionfs_event events[4];
     const ssize_t n = ::read(ep0, events, sizeof events);
@@ -76,6 +119,9 @@ int run_ffs_echo(const char* ffs_dir) {
     }
     for (size_t i = 0; i < static_cast<size_t>(n) / sizeof events[0]; ++i) {
       if (events[i].type == FUNCTIONFS_SETUP) stall(ep0, events[i].u.setup);
+      if (events[i].type == FUNCTIONFS_DISABLE || events[i].type == FUNCTIONFS_UNBIND) {
+        queue.clear();
+      }
     }
   }
 }

@@ -1,9 +1,10 @@
 // The hid peer: each 64-byte output report read from /dev/hidg0 goes back as an input report.
 // Read with poll so that an unbound gadget never leaves the peer stuck; reopen on any error.
-#include <cerrno>
 #include <fcntl.h>
 #include <poll.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include "peers.hpp"
 
