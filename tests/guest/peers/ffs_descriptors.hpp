@@ -4,7 +4,7 @@
 //
 // The host sees the addresses the UDC assigns, not the ones written here. /init binds this
 // function first, so dummy_hcd gives it its first bulk IN, ep1in-bulk (0x81), and its first bulk
-// OUT, ep2out-bulk (0x02): see kVendorBulkOutOnDummyHcd in gadget_env.hpp for why 0x01 cannot be
+// OUT, ep2out-bulk (0x02): see kGuestBulkOutEndpoint in gadget_env.hpp for why 0x01 cannot be
 // had. FUNCTIONFS_VIRTUAL_ADDR would show the written numbers, but 6.1's f_fs then fails
 // SET_CONFIGURATION (config_ep_by_speed looks the descriptor up by the hardware address: -EIO).
 #pragma once
