@@ -1,5 +1,7 @@
 #include <libserialport.h>
 
+#include <cerrno>
+
 #include "suitkf/linux/serial/serial_port_info.hpp"
 
 namespace suitkf::linux_serial {
@@ -52,7 +54,10 @@ const char* to_string(SerialTransport transport) {
 hal::IoStatus list_serial_ports(std::vector<SerialPortInfo>* ports) {
   ports->clear();
   sp_port** list = nullptr;
-  if (sp_list_ports(&list) != SP_OK) return hal::IoStatus::kIoError;
+  if (sp_list_ports(&list) != SP_OK) {
+    // No /sys/class/tty at all: a system (or container) without ttys has no ports.
+    return sp_last_error_code() == ENOENT ? hal::IoStatus::kOk : hal::IoStatus::kIoError;
+  }
   for (sp_port** p = list; *p != nullptr; ++p) ports->push_back(info_from(*p));
   sp_free_port_list(list);
   return hal::IoStatus::kOk;

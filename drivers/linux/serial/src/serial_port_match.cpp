@@ -1,8 +1,8 @@
+#include "suitkf/linux/serial/serial_port_match.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
-
-#include "suitkf/linux/serial/serial_port_match.hpp"
 
 namespace suitkf::linux_serial {
 namespace {

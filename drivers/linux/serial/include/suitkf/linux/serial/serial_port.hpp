@@ -19,6 +19,13 @@ struct sp_port;
 
 namespace suitkf::linux_serial {
 
+struct ModemLines {
+  bool cts = false;
+  bool dsr = false;
+  bool dcd = false;
+  bool ri = false;
+};
+
 class SerialPort final : public hal::BytePort {
  public:
   explicit SerialPort(SerialPortMatch match, SerialConfig config = {});
@@ -50,10 +57,18 @@ class SerialPort final : public hal::BytePort {
   hal::IoStatus flush_output();
   // Waits until every written byte has left the port (tcdrain).
   hal::IoStatus drain();
+  // The modem input lines (TIOCMGET). A CDC-ACM device reports them through its notification
+  // endpoint; a 3-wire UART leaves them as the driver defaults.
+  hal::IoStatus modem_lines(ModemLines* lines);
+
+  // The open descriptor, for an event loop's poll() (-1 when closed). Reads and writes must
+  // still go through this class.
+  int native_handle() const { return fd_; }
 
  private:
   hal::IoStatus fail(int error_number);  // maps errno; closes the port if the device is gone
   hal::IoStatus configure();
+  hal::IoStatus enable_rts_cts();
   bool node_vanished() const;
 
   SerialPortMatch match_;
