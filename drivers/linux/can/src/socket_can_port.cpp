@@ -10,8 +10,8 @@
 #include <cerrno>
 
 #include "can_errno.hpp"
-#include "monotonic_deadline.hpp"
 #include "suitkf/linux/can/can_frame_codec.hpp"
+#include "suitkf/linux/common/monotonic_deadline.hpp"
 
 namespace suitkf::linux_can {
 namespace {
@@ -120,7 +120,7 @@ IoStatus SocketCanPort::receive(hal::CanFrame* frame, hal::TimeUs* arrival_us,
     return deliver(pending_, pending_arrival_, frame, arrival_us);
   }
   if (!is_open()) return IoStatus::kDisconnected;
-  const MonotonicDeadline deadline(timeout_ms);
+  const linux_common::MonotonicDeadline deadline(timeout_ms);
   for (;;) {
     can_frame raw{};
     iovec iov{&raw, sizeof raw};
@@ -168,7 +168,7 @@ IoStatus SocketCanPort::send(const hal::CanFrame& frame, uint32_t timeout_ms) {
   const IoStatus encoded = encode_can_frame(frame, &raw);
   if (encoded != IoStatus::kOk) return encoded;
   if (!is_open()) return IoStatus::kDisconnected;
-  const MonotonicDeadline deadline(timeout_ms);
+  const linux_common::MonotonicDeadline deadline(timeout_ms);
   for (;;) {
     const ssize_t n = ::send(fd_, &raw, sizeof raw, MSG_DONTWAIT | MSG_NOSIGNAL);
     if (n == static_cast<ssize_t>(sizeof raw)) return IoStatus::kOk;

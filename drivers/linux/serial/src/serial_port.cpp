@@ -11,8 +11,8 @@
 
 #include <cerrno>
 
-#include "monotonic_deadline.hpp"
 #include "serial_errno.hpp"
+#include "suitkf/linux/common/monotonic_deadline.hpp"
 
 namespace suitkf::linux_serial {
 namespace {
@@ -159,7 +159,7 @@ bool SerialPort::node_vanished() const {
 IoResult SerialPort::read(uint8_t* dst, size_t capacity, uint32_t timeout_ms) {
   if (!is_open()) return {IoStatus::kDisconnected, 0};
   if (dst == nullptr || capacity == 0) return {IoStatus::kInvalidArgument, 0};
-  const MonotonicDeadline deadline(timeout_ms);
+  const linux_common::MonotonicDeadline deadline(timeout_ms);
   bool hung_up = false;
   for (;;) {
     const ssize_t n = ::read(fd_, dst, capacity);
@@ -192,7 +192,7 @@ IoResult SerialPort::write(const uint8_t* src, size_t size, uint32_t timeout_ms)
   if (!is_open()) return {IoStatus::kDisconnected, 0};
   if (size == 0) return {IoStatus::kOk, 0};
   if (src == nullptr) return {IoStatus::kInvalidArgument, 0};
-  const MonotonicDeadline deadline(timeout_ms);
+  const linux_common::MonotonicDeadline deadline(timeout_ms);
   size_t done = 0;
   while (done < size) {
     const ssize_t n = ::write(fd_, src + done, size - done);

@@ -1,8 +1,8 @@
-#include "monotonic_deadline.hpp"
+#include "suitkf/linux/common/monotonic_deadline.hpp"
 
 #include <time.h>
 
-namespace suitkf::linux_serial {
+namespace suitkf::linux_common {
 namespace {
 
 int64_t now_ns() {
@@ -22,4 +22,4 @@ int MonotonicDeadline::remaining_ms() const {
   return static_cast<int>((left_ns + 999999) / 1000000);
 }
 
-}  // namespace suitkf::linux_serial
+}  // namespace suitkf::linux_common

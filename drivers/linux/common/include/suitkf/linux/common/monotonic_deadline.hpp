@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace suitkf::linux_serial {
+namespace suitkf::linux_common {
 
 class MonotonicDeadline {
  public:
@@ -17,4 +17,4 @@ class MonotonicDeadline {
   int64_t deadline_ns_;
 };
 
-}  // namespace suitkf::linux_serial
+}  // namespace suitkf::linux_common
