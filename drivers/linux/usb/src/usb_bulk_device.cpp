@@ -2,6 +2,7 @@
 
 #include <libusb.h>
 
+#include <chrono>
 #include <climits>
 #include <utility>
 
@@ -125,14 +126,23 @@ hal::IoResult UsbBulkDevice::transfer(uint8_t endpoint, uint8_t* data, size_t si
 
 hal::IoResult UsbBulkDevice::read(uint8_t* dst, size_t capacity, uint32_t timeout_ms) {
   if (dst == nullptr || capacity == 0) return {hal::IoStatus::kInvalidArgument, 0};
-  return transfer(pipe_.in_endpoint, dst, capacity, timeout_ms);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  for (;;) {
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now());
+    const uint32_t left_ms = left.count() > 0 ? static_cast<uint32_t>(left.count()) : 0;
+    const hal::IoResult r = transfer(pipe_.in_endpoint, dst, capacity, left_ms);
+    // A transfer of no bytes is the zero-length packet that ends a transfer of whole packets
+    // when the reader asked for exactly its size: nothing to return, so keep waiting.
+    if (!r.ok() || r.bytes > 0) return r;
+    if (left_ms == 0 || Clock::now() >= deadline) return {hal::IoStatus::kTimeout, 0};
+  }
 }
 
 hal::IoResult UsbBulkDevice::write(const uint8_t* src, size_t size, uint32_t timeout_ms) {
   if (src == nullptr && size != 0) return {hal::IoStatus::kInvalidArgument, 0};
   // libusb takes a non-const buffer for both directions; it does not write to an OUT buffer.
-  hal::IoResult result =
-      transfer(pipe_.out_endpoint, const_cast<uint8_t*>(src), size, timeout_ms);
+  hal::IoResult result = transfer(pipe_.out_endpoint, const_cast<uint8_t*>(src), size, timeout_ms);
   const uint16_t packet = pipe_.out_max_packet_size;
   if (result.ok() && options_.terminate_full_writes_with_zlp && packet != 0 && size != 0 &&
       size % packet == 0) {

@@ -4,8 +4,7 @@
 
 namespace suitkf::linux_usb {
 
-std::string read_string_descriptor(libusb_device_handle* handle, uint8_t index,
-                                   int* libusb_error) {
+std::string read_string_descriptor(libusb_device_handle* handle, uint8_t index, int* libusb_error) {
   if (libusb_error != nullptr) *libusb_error = LIBUSB_SUCCESS;
   if (index == 0) return {};
   // A string descriptor is at most 255 bytes: 126 UTF-16 units, so 127 with the terminator.

@@ -10,4 +10,5 @@ suitkf_link_umockdev(usb_bulk_umockdev_test)
 add_executable(usb_guest_test usb_guest_test.cpp)
 target_link_libraries(usb_guest_test PRIVATE suitkf::linux_usb GTest::gtest_main)
 target_include_directories(usb_guest_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/guest)
-suitkf_add_guest_test(NAME usb_guest LABELS usb PROGRAM usb_guest_test)
+suitkf_add_guest_test(NAME usb_guest LABELS usb PROGRAM usb_guest_test ARGS --gtest_color=no
+                      TIMEOUT 120)

@@ -175,7 +175,8 @@ bool UmockdevVendorBulkDevice::handle_ioctl(UMockdevIoctlClient* client) {
         umockdev_ioctl_client_complete(client, -1, ENODATA);
         return true;
       }
-      UMockdevIoctlData* d = umockdev_ioctl_data_resolve(arg, 0, sizeof(usbdevfs_getdriver), nullptr);
+      UMockdevIoctlData* d =
+          umockdev_ioctl_data_resolve(arg, 0, sizeof(usbdevfs_getdriver), nullptr);
       auto* gd = reinterpret_cast<usbdevfs_getdriver*>(d->data);
       std::snprintf(gd->driver, sizeof gd->driver, "%s", bound_driver_.c_str());
       umockdev_ioctl_data_unref(d);
@@ -327,9 +328,8 @@ void UmockdevVendorBulkDevice::reap(UMockdevIoctlClient* client) {
 void UmockdevVendorBulkDevice::discard(UMockdevIoctlClient* client) {
   UMockdevIoctlData* arg = umockdev_ioctl_client_get_arg(client);
   const gulong client_addr = reinterpret_cast<gulong>(*reinterpret_cast<void**>(arg->data));
-  auto it = std::find_if(pending_in_.begin(), pending_in_.end(), [&](UMockdevIoctlData* d) {
-    return d->client_addr == client_addr;
-  });
+  auto it = std::find_if(pending_in_.begin(), pending_in_.end(),
+                         [&](UMockdevIoctlData* d) { return d->client_addr == client_addr; });
   if (it == pending_in_.end()) {
     umockdev_ioctl_client_complete(client, -1, EINVAL);
     return;

@@ -73,10 +73,10 @@ class UmockdevVendorBulkDevice {
   int claims_ = 0;
   int disconnects_ = 0;
   std::vector<uint8_t> cleared_halts_;
-  std::vector<uint8_t> out_transfer_;               // OUT transfer being received
-  std::deque<std::vector<uint8_t>> echo_queue_;     // whole transfers to send back
-  std::deque<UMockdevIoctlData*> pending_in_;       // IN URBs waiting for data (ref held)
-  std::deque<UMockdevIoctlData*> completed_;        // URBs ready to reap (ref held)
+  std::vector<uint8_t> out_transfer_;            // OUT transfer being received
+  std::deque<std::vector<uint8_t>> echo_queue_;  // whole transfers to send back
+  std::deque<UMockdevIoctlData*> pending_in_;    // IN URBs waiting for data (ref held)
+  std::deque<UMockdevIoctlData*> completed_;     // URBs ready to reap (ref held)
 };
 
 }  // namespace suitkf::test

@@ -35,7 +35,10 @@ class UsbBulkDevice final : public hal::BytePort {
 
   // Timeouts in milliseconds; 0 is taken as 1 (libusb would read 0 as "wait forever").
   // kDisconnected closes the handle: call reconnect(). A stall clears the halt and reports
-  // kIoError; the next transfer on that pipe can succeed.
+  // kIoError; the next transfer on that pipe can succeed. read() returns at least one byte or
+  // an error: zero-length transfers are skipped. write() of 0 bytes sends a zero-length packet.
+  // Give read() a capacity that is a multiple of the IN max packet size, or a transfer longer
+  // than the buffer is kOverflow.
   hal::IoResult read(uint8_t* dst, size_t capacity, uint32_t timeout_ms) override;
   hal::IoResult write(const uint8_t* src, size_t size, uint32_t timeout_ms) override;
 
