@@ -24,7 +24,8 @@ namespace {
 
 constexpr const char* kLogUsage =
     "usage: suitkf log -o LOG [--device SPEC]... [options]\n"
-    "  --device SPEC     tcp:HOST:PORT, serial:PATH, usb[:VID:PID], hid[:VID:PID]; repeat it to\n"
+    "  --device SPEC     tcp:HOST:PORT, usb[:VID:PID[:SERIAL]], hid[:...], acm[:...] or\n"
+    "                    serial:PATH[@BAUD]; repeat it to\n"
     "                    log several suits into one file (default: the controllers found on\n"
     "                    USB, else tcp:127.0.0.1:7470, a simulated controller)\n"
     "  --duration S      stop after S seconds (default: at Ctrl-C)\n"
@@ -164,9 +165,9 @@ int run_log(int argc, char** argv) {
                 static_cast<unsigned long long>(r.total_bad), r.connections);
     if (r.connections == 0) {
       std::fprintf(stderr,
-                   "suitkf log: suit %zu: %s never answered: is the controller on and plugged in? "
-                   "(permissions: data/udev/99-suitkf.rules)\n",
-                   i, r.device.c_str());
+                   "suitkf log: suit %zu: %s never answered (%s): is the controller on and "
+                   "plugged in? (permissions: data/udev/99-suitkf.rules)\n",
+                   i, r.device.c_str(), hal::to_string(r.last_open_status));
       code = 1;
     }
     if (!r.warning.empty())

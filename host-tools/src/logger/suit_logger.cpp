@@ -50,9 +50,10 @@ void configure(LinkSession& session, const LoggerConfig& config, SuitResult* res
   }
 }
 
-bool connect(Transport& t, bool first, const std::atomic<bool>& stop) {
+bool connect(Transport& t, bool first, const std::atomic<bool>& stop, hal::IoStatus* status) {
   while (!stop) {
-    if ((first ? t.open() : t.reconnect()) == hal::IoStatus::kOk) return true;
+    *status = first ? t.open() : t.reconnect();
+    if (*status == hal::IoStatus::kOk) return true;
     std::this_thread::sleep_for(kReconnectPeriod);
   }
   return false;
@@ -67,7 +68,7 @@ SuitResult run_suit_logger(Transport& transport, log::LogWriter* log, uint8_t so
   result.device = transport.describe();
   bool first = true;
   while (!stop && result.error.empty()) {
-    if (!connect(transport, first, stop)) break;
+    if (!connect(transport, first, stop, &result.last_open_status)) break;
     first = false;
     ++result.connections;
     log_event(log, source, "connected " + result.device);

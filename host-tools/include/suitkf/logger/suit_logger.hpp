@@ -28,8 +28,9 @@ struct SuitResult {
   uint64_t total_missed = 0;
   uint64_t total_bad = 0;
   int connections = 0;
-  std::string warning;  // e.g. a command that was not acknowledged
-  std::string error;    // why logging stopped early (log write failed); empty if it did not
+  hal::IoStatus last_open_status = hal::IoStatus::kOk;  // why the last (re)connect failed
+  std::string warning;                                  // e.g. a command that was not acknowledged
+  std::string error;  // why logging stopped early (log write failed); empty if it did not
 };
 
 using StatusCallback = std::function<void(uint8_t source, const LinkSession& session)>;
