@@ -7,10 +7,17 @@
 
 namespace suitkf::cli {
 
+int run_bench_accuracy(int argc, char** argv);  // cmd_bench_accuracy.cpp
+
 int run_bench(int argc, char** argv) {
   if (argc >= 1 && std::strcmp(argv[0], "estimator") == 0)
     return bench::run_bench_estimator(argc - 1, argv + 1, stdout);
-  std::fputs("usage: suitkf bench estimator [--json] [--frames N]\n", stderr);
+  if (argc >= 1 && std::strcmp(argv[0], "accuracy") == 0)
+    return run_bench_accuracy(argc - 1, argv + 1);
+  std::fputs(
+      "usage: suitkf bench estimator [--json] [--frames N]\n"
+      "       suitkf bench accuracy [--json] [--quick] [--out DIR] [--data DIR]\n",
+      stderr);
   return 2;
 }
 

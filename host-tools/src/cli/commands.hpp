@@ -10,5 +10,6 @@ int run_figures(int argc, char** argv);
 int run_export(int argc, char** argv);
 int run_inspect(int argc, char** argv);
 int run_log(int argc, char** argv);
+int run_view(int argc, char** argv);
 
 }  // namespace suitkf::cli

@@ -15,11 +15,15 @@ constexpr const char* kUsage =
     "                          the paper's figures 4-6 (SVG) and the constraint figures\n"
     "  bench estimator [--json] [--frames N]\n"
     "                          measure the estimator against dense and monolithic baselines\n"
+    "  bench accuracy [--json] [--quick] [--out DIR]\n"
+    "                          our filter against One Euro, SLERP and Butterworth on real clips\n"
     "  log -o LOG [--device SPEC]...\n"
     "                          stream controllers into a crash-safe log\n"
     "  export LOG -o OUT.bvh|OUT.csv\n"
     "                          a suitkf log as BVH or CSV\n"
     "  inspect LOG             records, corruption and missed frames of a suitkf log\n"
+    "  view [LOG | --live DEVICE] [--port N]\n"
+    "                          a 3D view of the suit in the browser\n"
     "run 'suitkf <command> --help' for a command's options\n";
 
 }  // namespace
@@ -38,6 +42,7 @@ int main(int argc, char** argv) {
 #endif
   if (std::strcmp(command, "export") == 0) return suitkf::cli::run_export(argc - 2, argv + 2);
   if (std::strcmp(command, "inspect") == 0) return suitkf::cli::run_inspect(argc - 2, argv + 2);
+  if (std::strcmp(command, "view") == 0) return suitkf::cli::run_view(argc - 2, argv + 2);
   std::fprintf(stderr, "suitkf: unknown command '%s'\n%s", command, kUsage);
   return 2;
 }

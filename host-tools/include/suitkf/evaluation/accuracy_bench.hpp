@@ -1,0 +1,65 @@
+// suitkf bench accuracy (issue 7): our filter against the filters people use today, on every
+// shipped CMU clip with the simulated suit's sensors at two noise levels, and on the real 16-IMU
+// suit recording (no ground truth). Each causal baseline is tuned over a grid and compared at
+// the jitter our filter reaches (interpolated along its Pareto front); the offline ones at the
+// smoother's jitter.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "suitkf/evaluation/pareto.hpp"
+
+namespace suitkf::evaluation {
+
+struct AccuracyOptions {
+  std::string data_dir;
+  bool quick = false;  // one clip (the walk 02_01), the same grids
+  uint64_t seed = 1;
+};
+
+struct ResultRow {
+  std::string filter;
+  std::string params;  // the setting, or the two grid settings interpolated between
+  bool causal = true;
+  bool available = true;  // false: the jitter lies outside the filter's grid
+  AccuracyFigures fig;
+};
+
+// One filter family's grid, for the plot.
+struct Curve {
+  std::string filter;
+  bool causal = true;
+  std::vector<GridPoint> points, front;
+};
+
+struct NoiseResult {
+  std::string noise;
+  double causal_jitter = 0, smoother_jitter = 0;  // ours, default settings
+  std::vector<ResultRow> rows;
+  std::vector<Curve> curves;
+  // Goals, in percent: error below the tuned One Euro at equal jitter (causal, smoother), and
+  // the DOF violation below the lowest of every baseline row.
+  double causal_vs_one_euro_pct = 0, smoother_vs_one_euro_pct = 0;
+  double dof_vs_baselines_pct = 0, smoother_dof_vs_baselines_pct = 0;
+};
+
+struct SuitRow {
+  std::string filter, params;
+  double jitter_deg_s2 = 0, dof_deg = 0, range_violation_pct = 0, us_per_frame = 0;
+};
+
+struct AccuracyReport {
+  std::vector<std::string> clips;
+  int frames = 0;  // over all clips
+  std::vector<NoiseResult> noise;
+  std::vector<SuitRow> suit;
+  int suit_frames = 0;
+  double seconds = 0;  // the whole evaluation
+};
+
+// False with *error when a clip or the recording cannot be read.
+bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string* error);
+
+}  // namespace suitkf::evaluation

@@ -1,0 +1,63 @@
+// suitkf bench accuracy: our filter against One Euro, SLERP smoothing and a zero-phase
+// Butterworth, on the CMU clips with simulated sensor noise and on the real suit recording
+// (docs/results.md, "Accuracy against the filters people use").
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "suitkf/evaluation/accuracy_bench.hpp"
+#include "suitkf/evaluation/accuracy_report.hpp"
+#include "suitkf/plot/svg_plot.hpp"
+
+namespace suitkf::cli {
+
+int run_bench_accuracy(int argc, char** argv) {
+  Args args(argc, argv);
+  std::string error;
+  std::optional<std::string> out_dir, data_dir;
+  if (!args.take_value("--out", &out_dir, &error) ||
+      !args.take_value("--data", &data_dir, &error)) {
+    std::fprintf(stderr, "suitkf bench accuracy: %s\n", error.c_str());
+    return 2;
+  }
+  const bool json = args.take_flag("--json"), quick = args.take_flag("--quick");
+  std::vector<std::string> rest;
+  if (!args.positionals(&rest, &error) || !rest.empty()) {
+    std::fputs("usage: suitkf bench accuracy [--json] [--quick] [--out DIR] [--data DIR]\n",
+               stderr);
+    return 2;
+  }
+  evaluation::AccuracyOptions o;
+  o.data_dir = data_dir.value_or(SUITKF_DATA_DIR);
+  o.quick = quick;
+  evaluation::AccuracyReport report;
+  if (!evaluation::run_accuracy(o, &report, &error)) {
+    std::fprintf(stderr, "suitkf bench accuracy: %s\n", error.c_str());
+    return error.find(".bvh") != std::string::npos || error.find(".csv") != std::string::npos ? 2
+                                                                                              : 1;
+  }
+  const std::string dir = out_dir.value_or("build/figures");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::string path = dir + "/accuracy_pareto.svg";
+  const std::string svg = plot::render_svg_stack(evaluation::accuracy_plots(report), 900, 420);
+  FILE* f = std::fopen(path.c_str(), "w");
+  const bool written = f != nullptr && std::fwrite(svg.data(), 1, svg.size(), f) == svg.size();
+  if (f != nullptr) std::fclose(f);
+  if (!written) {
+    std::fprintf(stderr, "suitkf bench accuracy: cannot write %s\n", path.c_str());
+    return 1;
+  }
+  if (json) {
+    evaluation::print_accuracy_json(report, stdout);
+  } else {
+    evaluation::print_accuracy_text(report, stdout);
+    std::printf("plot: %s\n", path.c_str());
+  }
+  return 0;
+}
+
+}  // namespace suitkf::cli

@@ -1,0 +1,125 @@
+#include "suitkf/evaluation/accuracy_input.hpp"
+
+#include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/metrics/clip_rotations.hpp"
+
+namespace suitkf::evaluation {
+namespace {
+
+Quat<double> to_quat(const Eigen::Quaterniond& q) {
+  return Quat<double>(q.w(), q.x(), q.y(), q.z());
+}
+
+// The bone's direction in the joint's frame (to its first child, or its end site), for twists.
+Eigen::Vector3d bone_axis(const bvh::Clip& clip, int joint) {
+  for (const bvh::Joint& j : clip.joints)
+    if (j.parent == joint && j.offset.norm() > 1e-9) return j.offset.normalized();
+  const bvh::Joint& self = clip.joints[joint];
+  if (!self.end_sites.empty() && self.end_sites[0].norm() > 1e-9)
+    return self.end_sites[0].normalized();
+  return Eigen::Vector3d::UnitY();
+}
+
+}  // namespace
+
+std::vector<NoiseLevel> default_noise_levels() {
+  std::vector<NoiseLevel> out;
+  for (double deg : {1.0, 3.0}) {
+    NoiseLevel n;
+    n.name = std::to_string(int(deg)) + " deg + spikes";
+    n.params.noise_deg = deg;
+    n.params.spike_rate_hz = 0.1;
+    n.params.spike_deg = 25.0;
+    out.push_back(n);
+  }
+  return out;
+}
+
+bool load_clip_case(const std::string& data_dir, const std::string& name, ClipCase* out,
+                    std::string* error) {
+  bvh::ParseResult r = bvh::read_file(data_dir + "/mocap/cmu/" + name + ".bvh");
+  if (!r.ok()) {
+    *error = name + ".bvh:" + std::to_string(r.error.line) + ": " + r.error.message;
+    return false;
+  }
+  bvh::Clip clip = std::move(r.clip);
+  if (clip.frame_count < 3 || !(clip.frame_time_s > 0)) {
+    *error = name + ".bvh: too short or no frame time";
+    return false;
+  }
+  // Frame 0 of the CMU conversions is an artificial T-pose one frame away from the capture.
+  clip.values.erase(clip.values.begin(), clip.values.begin() + clip.channel_count());
+  clip.frame_count -= 1;
+  out->name = name;
+  out->model = std::make_unique<BodyModel<kMaxSegments>>();
+  if (edit::body_model_from_clip(clip, edit::ClipUnits{}, out->model.get()) != Status::kOk) {
+    *error = name + ".bvh: not a skeleton the estimator holds";
+    return false;
+  }
+  out->parents.clear();
+  for (const bvh::Joint& j : clip.joints) out->parents.push_back(j.parent);
+  out->truth_local = metrics::clip_local_rotations(clip);
+  out->contacts = metrics::detect_contacts(clip, metrics::default_foot_joints(clip));
+  out->truth = std::move(clip);
+  return true;
+}
+
+baselines::OrientationTrack truth_track(const bvh::Clip& clip) {
+  baselines::OrientationTrack t;
+  t.segment_count = int(clip.joints.size());
+  t.rate_hz = 1.0 / clip.frame_time_s;
+  const double m = edit::ClipUnits{}.metres_per_unit;
+  for (int f = 0; f < clip.frame_count; ++f) {
+    for (const Eigen::Quaterniond& q : bvh::global_rotations(clip, f))
+      t.q_world.push_back(to_quat(q));
+    t.root_position_m.push_back(bvh::root_position(clip, f) * m);
+  }
+  return t;
+}
+
+baselines::OrientationTrack noisy_track(const bvh::Clip& clip, const sim::SensorModelParams& p,
+                                        uint64_t seed) {
+  baselines::OrientationTrack t = truth_track(clip);
+  std::vector<sim::SensorSite> sites;
+  for (int j = 0; j < t.segment_count; ++j) sites.push_back(sim::SensorSite{j, bone_axis(clip, j)});
+  const sim::SensorStream s =
+      sim::simulate_sensors(edit::clip_global_rotations(clip), sites, clip.frame_time_s, p, seed);
+  t.present.assign(t.q_world.size(), 1);
+  for (int f = 0; f < clip.frame_count; ++f) {
+    for (int j = 0; j < t.segment_count; ++j) {
+      const sim::SensorReading& r = s.readings[f][j];
+      // q_world_segment = q_world_sensor q_sensor_segment: every filter gets segment orientations.
+      t.at(f, j) = to_quat(r.q_world_sensor * s.q_sensor_segment[j]);
+      t.present[t.index(f, j)] = r.present ? 1 : 0;
+    }
+  }
+  return t;
+}
+
+metrics::QuatSeq local_rotations(const baselines::OrientationTrack& t,
+                                 const std::vector<int>& parents) {
+  metrics::QuatSeq out(t.q_world.size());
+  for (int f = 0; f < t.frame_count(); ++f)
+    for (int j = 0; j < t.segment_count; ++j) {
+      const int p = j < int(parents.size()) ? parents[j] : -1;
+      out[t.index(f, j)] = p < 0 ? t.at(f, j) : multiply(conjugate(t.at(f, p)), t.at(f, j));
+    }
+  return out;
+}
+
+bvh::Clip clip_from_track(const bvh::Clip& like, const baselines::OrientationTrack& t,
+                          const std::vector<int>& parents) {
+  bvh::Clip out = like;
+  const metrics::QuatSeq local = local_rotations(t, parents);
+  const double m = edit::ClipUnits{}.metres_per_unit;
+  for (int f = 0; f < out.frame_count && f < t.frame_count(); ++f) {
+    for (int j = 0; j < t.segment_count && j < int(out.joints.size()); ++j) {
+      const Quat<double>& q = local[t.index(f, j)];
+      bvh::set_local_rotation(out, f, j, Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
+    }
+    if (f < int(t.root_position_m.size())) bvh::set_root_position(out, f, t.root_position_m[f] / m);
+  }
+  return out;
+}
+
+}  // namespace suitkf::evaluation

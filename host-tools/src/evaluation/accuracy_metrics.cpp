@@ -1,0 +1,138 @@
+#include "suitkf/evaluation/accuracy_metrics.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "suitkf/metrics/joint_metrics.hpp"
+
+namespace suitkf::evaluation {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+bool contains(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
+
+// Per joint, the angular velocity between consecutive frames (rad per frame), frame-major.
+std::vector<Vec3<double>> joint_rates(const metrics::QuatSeq& q, int joints) {
+  const int frames = int(q.size()) / joints;
+  std::vector<Vec3<double>> out;
+  for (int f = 0; f + 1 < frames; ++f)
+    for (int j = 0; j < joints; ++j)
+      out.push_back(metrics::rotation_vector(
+          multiply(conjugate(q[size_t(f) * joints + j]), q[size_t(f + 1) * joints + j])));
+  return out;
+}
+
+}  // namespace
+
+const char* group_name(int g) {
+  switch (g) {
+    case kLegs:
+      return "legs";
+    case kArms:
+      return "arms";
+    case kSpineHead:
+      return "spine/head";
+    default:
+      return "all";
+  }
+}
+
+Group joint_group(const std::string& n) {
+  for (const char* leg : {"Hip", "Leg", "Foot", "Toe"})
+    if (contains(n, leg) && n != "Hips") return kLegs;
+  for (const char* arm : {"Shoulder", "Arm", "Hand", "Finger", "Thumb"})
+    if (contains(n, arm)) return kArms;
+  return kSpineHead;
+}
+
+void AccuracySums::add(const AccuracySums& o) {
+  for (int g = 0; g < kGroupCount; ++g) {
+    sq_error[g] += o.sq_error[g];
+    n_error[g] += o.n_error[g];
+  }
+  sq_accel += o.sq_accel, n_accel += o.n_accel;
+  sq_dof += o.sq_dof, n_dof += o.n_dof;
+  range_violations += o.range_violations, joint_frames += o.joint_frames;
+  skate_sum += o.skate_sum, skate_clips += o.skate_clips;
+  for (size_t k = 0; k < xcov.size() && k < o.xcov.size(); ++k) xcov[k] += o.xcov[k];
+}
+
+AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* truth,
+                     const std::vector<std::string>& names, const std::vector<JointSpec>& joints,
+                     double rate_hz, const bvh::Clip* out_clip,
+                     const std::vector<metrics::FootContacts>* contacts) {
+  AccuracySums s;
+  const int n = int(names.size());
+  if (n == 0) return s;
+  const size_t frames = local.size() / size_t(n);
+  if (truth != nullptr && truth->size() == local.size()) {
+    for (size_t f = 0; f < frames; ++f)
+      for (int j = 0; j < n; ++j) {
+        const double e = angle_between_rad(local[f * n + j], (*truth)[f * n + j]);
+        for (int g : {int(kAll), int(joint_group(names[j]))}) {
+          s.sq_error[g] += e * e;
+          s.n_error[g] += 1;
+        }
+      }
+    const std::vector<Vec3<double>> a = joint_rates(*truth, n), b = joint_rates(local, n);
+    const long steps = long(frames) - 1;
+    for (int k = kMinLag; k <= kMaxLag; ++k) {
+      double sum = 0;
+      for (long t = std::max(0L, long(-k)); t < steps && t + k < steps; ++t)
+        for (int j = 0; j < n; ++j) sum += a[size_t(t) * n + j].dot(b[size_t(t + k) * n + j]);
+      s.xcov[size_t(k - kMinLag)] = sum;
+    }
+  }
+  const double jitter = metrics::rms_angular_acceleration_deg_s2(local, n, rate_hz);
+  s.n_accel = frames > 2 ? double(frames - 2) * n : 0;
+  s.sq_accel = jitter * jitter * s.n_accel;
+  const metrics::ConstraintFigures c = metrics::constraint_figures(local, joints);
+  int hinges = 0;
+  for (const JointSpec& spec : joints) hinges += spec.dof == 1 ? 1 : 0;
+  s.n_dof = double(frames) * hinges;
+  s.sq_dof = c.dof_violation_rms_deg * c.dof_violation_rms_deg * s.n_dof;
+  s.range_violations = c.range_violations;
+  s.joint_frames = c.joint_frames;
+  if (out_clip != nullptr && contacts != nullptr) {
+    const double skate =
+        metrics::foot_skate(*out_clip, *contacts, edit::ClipUnits{}.metres_per_unit);
+    if (std::isfinite(skate)) s.skate_sum = skate, s.skate_clips = 1;
+  }
+  return s;
+}
+
+double peak_lag(const std::vector<double>& xcov) {
+  if (xcov.empty()) return std::numeric_limits<double>::quiet_NaN();
+  size_t best = 0;
+  for (size_t k = 1; k < xcov.size(); ++k)
+    if (xcov[k] > xcov[best]) best = k;
+  double offset = 0;
+  if (best > 0 && best + 1 < xcov.size()) {
+    const double l = xcov[best - 1], c = xcov[best], r = xcov[best + 1];
+    const double d = l - 2 * c + r;
+    if (d < 0) offset = 0.5 * (l - r) / d;
+  }
+  return double(best) + offset + kMinLag;
+}
+
+AccuracyFigures summarize(const AccuracySums& s) {
+  AccuracyFigures f;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int g = 0; g < kGroupCount; ++g)
+    f.error_deg[g] = s.n_error[g] > 0 ? std::sqrt(s.sq_error[g] / s.n_error[g]) * kDeg : nan;
+  f.jitter_deg_s2 = s.n_accel > 0 ? std::sqrt(s.sq_accel / s.n_accel) : nan;
+  f.lag_frames = s.n_error[kAll] > 0 ? peak_lag(s.xcov) : nan;
+  f.dof_deg = s.n_dof > 0 ? std::sqrt(s.sq_dof / s.n_dof) : nan;
+  f.range_violation_pct = s.joint_frames > 0 ? 100.0 * s.range_violations / s.joint_frames : nan;
+  f.skate_m_s = s.skate_clips > 0 ? s.skate_sum / s.skate_clips : nan;
+  return f;
+}
+
+std::vector<JointSpec> model_joints(const BodyModel<kMaxSegments>& m) {
+  std::vector<JointSpec> out;
+  for (int i = 0; i < m.count; ++i) out.push_back(m.segments[i].joint);
+  return out;
+}
+
+}  // namespace suitkf::evaluation

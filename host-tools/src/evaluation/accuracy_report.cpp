@@ -1,0 +1,172 @@
+#include "suitkf/evaluation/accuracy_report.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace suitkf::evaluation {
+namespace {
+
+// JSON has no NaN: null instead.
+std::string num(double v, int digits) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+const char* met(bool ok) { return ok ? "met" : "NOT met"; }
+
+// Fixed colours, so that both noise levels' plots read alike; ours in black and red.
+std::string color_of(const std::string& filter) {
+  const std::pair<const char*, const char*> colors[] = {{"raw input", "#7f7f7f"},
+                                                        {"One Euro, authors' start", "#ff7f0e"},
+                                                        {"One Euro, tuned", "#2ca02c"},
+                                                        {"SLERP smoothing", "#1f77b4"},
+                                                        {"Butterworth filtfilt", "#9467bd"},
+                                                        {"ours, constraints off", "#8c564b"},
+                                                        {"ours, causal", "#000000"},
+                                                        {"ours, RTS smoother", "#d62728"}};
+  for (const auto& [name, color] : colors)
+    if (filter == name) return color;
+  return "";
+}
+
+// A single setting drawn as a cross (two short strokes), visible where a dot is not.
+void cross(double x, double y, plot::Series* s) {
+  const double dx = 0.04, dy = 0.25;
+  s->x.insert(s->x.end(), {x - dx, x + dx, NAN, x, x, NAN});
+  s->y.insert(s->y.end(), {y, y, NAN, y - dy, y + dy, NAN});
+}
+
+}  // namespace
+
+void print_accuracy_text(const AccuracyReport& r, std::FILE* out) {
+  std::fprintf(out, "accuracy on %zu CMU clip(s), %d frames at 120 Hz; joint angles vs the clip\n",
+               r.clips.size(), r.frames);
+  for (const NoiseResult& n : r.noise) {
+    std::fprintf(out, "\n== sensor noise %s (our jitter: causal %.0f, smoother %.0f deg/s^2)\n",
+                 n.noise.c_str(), n.causal_jitter, n.smoother_jitter);
+    std::fprintf(out, "%-48s %7s %7s %7s %7s %9s %6s %7s %7s %7s\n", "filter", "err deg", "legs",
+                 "arms", "spine", "jitter", "lag", "DOF deg", "range%", "skate");
+    for (const ResultRow& row : n.rows) {
+      const AccuracyFigures& f = row.fig;
+      if (!row.available) {
+        std::fprintf(out, "%-48s (our jitter lies outside its grid)\n", row.filter.c_str());
+        continue;
+      }
+      std::fprintf(out, "%-48s %7.3f %7.3f %7.3f %7.3f %9.0f %6.2f %7.3f %7.3f %7.3f\n",
+                   row.filter.c_str(), f.error_deg[kAll], f.error_deg[kLegs], f.error_deg[kArms],
+                   f.error_deg[kSpineHead], f.jitter_deg_s2, f.lag_frames, f.dof_deg,
+                   f.range_violation_pct, f.skate_m_s);
+    }
+    std::fprintf(out, "goals: causal error %.1f%% below tuned One Euro at equal jitter (30: %s); ",
+                 n.causal_vs_one_euro_pct, met(n.causal_vs_one_euro_pct >= 30));
+    std::fprintf(out, "smoother %.1f%% below (50: %s); DOF %.1f%% below every baseline (90: %s)\n",
+                 n.smoother_vs_one_euro_pct, met(n.smoother_vs_one_euro_pct >= 50),
+                 n.dof_vs_baselines_pct, met(n.dof_vs_baselines_pct >= 90));
+  }
+  std::fprintf(out, "\n== real 16-IMU suit recording, %d frames at 100 Hz (no ground truth)\n",
+               r.suit_frames);
+  std::fprintf(out, "%-40s %-28s %9s %8s %7s %9s\n", "filter", "setting", "jitter", "DOF deg",
+               "range%", "us/frame");
+  for (const SuitRow& s : r.suit)
+    std::fprintf(out, "%-40s %-28s %9.0f %8.3f %7.2f %9.2f\n", s.filter.c_str(), s.params.c_str(),
+                 s.jitter_deg_s2, s.dof_deg, s.range_violation_pct, s.us_per_frame);
+  std::fprintf(out, "\nwhole evaluation: %.1f s\n", r.seconds);
+}
+
+void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
+  std::fprintf(out, "{\"clips\": [");
+  for (size_t i = 0; i < r.clips.size(); ++i)
+    std::fprintf(out, "%s\"%s\"", i ? ", " : "", r.clips[i].c_str());
+  std::fprintf(out, "], \"frames\": %d, \"seconds\": %s, \"noise\": [", r.frames,
+               num(r.seconds, 2).c_str());
+  for (size_t k = 0; k < r.noise.size(); ++k) {
+    const NoiseResult& n = r.noise[k];
+    std::fprintf(out,
+                 "%s{\"noise\": \"%s\", \"causal_jitter_deg_s2\": %s, "
+                 "\"smoother_jitter_deg_s2\": %s, \"causal_vs_one_euro_pct\": %s, "
+                 "\"smoother_vs_one_euro_pct\": %s, \"dof_vs_baselines_pct\": %s, "
+                 "\"smoother_dof_vs_baselines_pct\": %s, \"rows\": [",
+                 k ? ", " : "", n.noise.c_str(), num(n.causal_jitter, 1).c_str(),
+                 num(n.smoother_jitter, 1).c_str(), num(n.causal_vs_one_euro_pct, 2).c_str(),
+                 num(n.smoother_vs_one_euro_pct, 2).c_str(), num(n.dof_vs_baselines_pct, 2).c_str(),
+                 num(n.smoother_dof_vs_baselines_pct, 2).c_str());
+    for (size_t i = 0; i < n.rows.size(); ++i) {
+      const ResultRow& row = n.rows[i];
+      const AccuracyFigures& f = row.fig;
+      std::fprintf(out,
+                   "%s{\"filter\": \"%s\", \"params\": \"%s\", \"causal\": %s, "
+                   "\"available\": %s, \"error_deg\": %s, \"legs_deg\": %s, \"arms_deg\": %s, "
+                   "\"spine_head_deg\": %s, \"jitter_deg_s2\": %s, \"lag_frames\": %s, "
+                   "\"dof_deg\": %s, \"range_violation_pct\": %s, \"skate_m_s\": %s}",
+                   i ? ", " : "", row.filter.c_str(), row.params.c_str(),
+                   row.causal ? "true" : "false", row.available ? "true" : "false",
+                   num(f.error_deg[kAll], 4).c_str(), num(f.error_deg[kLegs], 4).c_str(),
+                   num(f.error_deg[kArms], 4).c_str(), num(f.error_deg[kSpineHead], 4).c_str(),
+                   num(f.jitter_deg_s2, 1).c_str(), num(f.lag_frames, 3).c_str(),
+                   num(f.dof_deg, 4).c_str(), num(f.range_violation_pct, 4).c_str(),
+                   num(f.skate_m_s, 4).c_str());
+    }
+    std::fprintf(out, "], \"grids\": [");
+    for (size_t c = 0; c < n.curves.size(); ++c) {
+      std::fprintf(out, "%s{\"filter\": \"%s\", \"points\": [", c ? ", " : "",
+                   n.curves[c].filter.c_str());
+      for (size_t i = 0; i < n.curves[c].points.size(); ++i) {
+        const GridPoint& g = n.curves[c].points[i];
+        std::fprintf(out, "%s{\"params\": \"%s\", \"jitter_deg_s2\": %s, \"error_deg\": %s}",
+                     i ? ", " : "", g.params.c_str(), num(g.fig.jitter_deg_s2, 1).c_str(),
+                     num(g.fig.error_deg[kAll], 4).c_str());
+      }
+      std::fprintf(out, "]}");
+    }
+    std::fprintf(out, "]}");
+  }
+  std::fprintf(out, "], \"suit\": {\"frames\": %d, \"rows\": [", r.suit_frames);
+  for (size_t i = 0; i < r.suit.size(); ++i) {
+    const SuitRow& s = r.suit[i];
+    std::fprintf(out,
+                 "%s{\"filter\": \"%s\", \"params\": \"%s\", \"jitter_deg_s2\": %s, "
+                 "\"dof_deg\": %s, \"range_violation_pct\": %s, \"us_per_frame\": %s}",
+                 i ? ", " : "", s.filter.c_str(), s.params.c_str(), num(s.jitter_deg_s2, 1).c_str(),
+                 num(s.dof_deg, 4).c_str(), num(s.range_violation_pct, 4).c_str(),
+                 num(s.us_per_frame, 3).c_str());
+  }
+  std::fprintf(out, "]}}\n");
+}
+
+std::vector<plot::Plot> accuracy_plots(const AccuracyReport& r) {
+  std::vector<plot::Plot> plots;
+  for (const NoiseResult& n : r.noise) {
+    plot::Plot p{"Joint-angle error against jitter, sensor noise " + n.noise + " (" +
+                     std::to_string(r.clips.size()) + " CMU clips)",
+                 "log10 jitter, RMS angular acceleration (deg/s^2)",
+                 "RMS joint-angle error (deg)",
+                 {},
+                 {}};
+    for (const Curve& c : n.curves) {
+      plot::Series all{"", {}, {}, "#bbbbbb", false},
+          front{c.filter, {}, {}, color_of(c.filter), !c.causal};
+      for (const GridPoint& g : c.points) {
+        // Every setting as a dot (a NaN between points breaks the line).
+        all.x.insert(all.x.end(), {std::log10(g.fig.jitter_deg_s2), NAN});
+        all.y.insert(all.y.end(), {g.fig.error_deg[kAll], NAN});
+      }
+      for (const GridPoint& g : c.front) {
+        front.x.push_back(std::log10(g.fig.jitter_deg_s2));
+        front.y.push_back(g.fig.error_deg[kAll]);
+      }
+      if (c.front.size() == 1) {
+        const double x = front.x[0], y = front.y[0];
+        front.x.clear(), front.y.clear();
+        cross(x, y, &front);
+      }
+      if (c.points.size() > 1) p.series.push_back(all);
+      p.series.push_back(front);
+    }
+    plots.push_back(p);
+  }
+  return plots;
+}
+
+}  // namespace suitkf::evaluation
