@@ -8,13 +8,16 @@ JOBS=$(nproc 2>/dev/null || echo 2)
 PACKAGES=(cmake g++ make pkg-config libeigen3-dev libgtest-dev googletest
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi qemu-system-arm
   libusb-1.0-0-dev libhidapi-dev libserialport-dev umockdev libumockdev-dev
-  qemu-system-x86 busybox-static cpio kmod clang-14 libclang-rt-14-dev)
+  qemu-system-x86 busybox-static cpio kmod clang-14 libclang-rt-14-dev chromium chromium-driver)
 
 install_missing() {
   local missing=()
   for p in "${PACKAGES[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
+  # npm fetches three.js for suitkf view at build time; a machine with its own Node.js has npm
+  # already, and Debian's npm package would clash with it.
+  command -v npm >/dev/null 2>&1 || missing+=(npm)
   if ((${#missing[@]})); then
     echo "installing: ${missing[*]}"
     if [ "$(id -u)" -ne 0 ]; then
