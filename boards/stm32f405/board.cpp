@@ -1,0 +1,65 @@
+// STM32F405 (Cortex-M4F, float estimator), as QEMU's netduinoplus2: USART1 (PA9/PA10) carries
+// the sensor bus, USART2 (PA2/PA3) the host link, both at 1 Mbaud. bxcan.cpp and usb_otg_fs.cpp
+// hold the CAN and USB drivers of the real board; QEMU models neither controller, so this image
+// does not start them and the QEMU test exercises the USART path only.
+#include "rcc.hpp"
+#include "stm32_registers.hpp"
+#include "stm32_usart.hpp"
+#include "suitkf/boards/board_main.hpp"
+#include "suitkf/boards/cortex_m.hpp"
+#include "suitkf/boards/systick_clock.hpp"
+#include "suitkf/boards/uart_host_link.hpp"
+
+namespace {
+
+using namespace suitkf::boards;
+
+constexpr uint32_t kBaud = 1000000;
+SysTickClock g_clock;
+stm32::Usart g_sensor_uart(stm32::kUsart1, stm32::kUsart1Irq);
+stm32::Usart g_host_uart(stm32::kUsart2, stm32::kUsart2Irq);
+UartHostLink g_link(&g_host_uart);
+
+// PA9/PA10 (USART1) and PA2/PA3 (USART2) to alternate function 7 (RM0090 8.4, datasheet table 9).
+void route_pins() {
+  using cortex_m::reg;
+  reg(stm32::kGpioA + stm32::kGpioModer) |= (2u << 4) | (2u << 6) | (2u << 18) | (2u << 20);
+  reg(stm32::kGpioA + stm32::kGpioAfrl) |= (7u << 8) | (7u << 12);
+  reg(stm32::kGpioA + stm32::kGpioAfrh) |= (7u << 4) | (7u << 8);
+}
+
+}  // namespace
+
+int main() {
+  // If the PLL does not lock (QEMU has no RCC model) the chip stays on HSI; QEMU runs at
+  // 168 MHz regardless, and the clock constants below assume the PLL.
+  stm32::start_clocks();
+  route_pins();
+  g_clock.start(stm32::kCpuHz);
+  g_sensor_uart.start(stm32::kApb2Hz, kBaud, &g_clock);
+  g_host_uart.start(stm32::kApb1Hz, kBaud, &g_clock);
+#if defined(SUITKF_SEMIHOSTING)
+  g_sensor_uart.set_paced(&g_clock);  // QEMU test image: see CmsdkUart::set_paced
+#endif
+  BoardIo io;
+  io.clock = &g_clock;
+  io.sensor_port = &g_sensor_uart;
+  io.link = &g_link;
+  io.name = "stm32f405";
+  io.board_id = 405;
+  run_board<float>(io);
+}
+
+extern "C" void board_irq(int irq) {
+  if (irq == stm32::kUsart1Irq) g_sensor_uart.on_interrupt();
+  if (irq == stm32::kUsart2Irq) g_host_uart.on_interrupt();
+}
+extern "C" void board_systick() { g_clock.on_tick(); }
+extern "C" [[noreturn]] void board_fault() {
+#if defined(SUITKF_SEMIHOSTING)
+  semihosting::write("fault\n");
+  semihosting::exit(3);
+#else
+  cortex_m::system_reset();
+#endif
+}

@@ -1,0 +1,233 @@
+// The device loop: one frame per period of the board's Clock.
+//   instant:  begin a sampling instant on the SensorSource, collect its samples until the frame's
+//             collection deadline, align them, step the filter (fresh segments fused, the others
+//             predicted and flagged), send the pose frame if the host asked for them;
+//   boundary: read what the host sent, serve its commands with an Ack, send the hello (until the
+//             host speaks) and, every N frames, the diagnostics; sleep until the next instant.
+// A late or missing sensor costs only its own segment's freshness: collection ends at the
+// deadline whatever arrived. A frame that overruns the next instant skips the instants it missed
+// (the sequence number jumps, which the host sees as dropped frames) instead of drifting.
+//
+// Freestanding: static storage only (the board owns one DeviceLoop as a static object), no heap,
+// no exceptions. S is the filter's scalar: float on the M4F, Fixed32 on the M3, double on a host.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "suitkf/firmware/board_control.hpp"
+#include "suitkf/firmware/command_handler.hpp"
+#include "suitkf/firmware/diagnostics_report.hpp"
+#include "suitkf/firmware/estimation.hpp"
+#include "suitkf/firmware/loop_config.hpp"
+#include "suitkf/firmware/pose_encoding.hpp"
+#include "suitkf/firmware/sample_alignment.hpp"
+#include "suitkf/hal/clock.hpp"
+#include "suitkf/hal/host_link.hpp"
+#include "suitkf/hal/sensor_source.hpp"
+#include "suitkf/protocol/suit_link.hpp"
+
+namespace suitkf::firmware {
+
+struct LoopPorts {
+  hal::Clock* clock = nullptr;
+  hal::SensorSource* sensors = nullptr;
+  hal::HostLink* link = nullptr;
+  BoardControl* board = nullptr;              // optional: no bootloader without it
+  const SampleLossCounter* losses = nullptr;  // optional: the source's bus-level losses
+};
+
+inline constexpr size_t kMaxCommandsPerFrame = 8;  // more in one frame are answered kBusy
+inline constexpr size_t kHostReadChunk = 64;
+inline constexpr int kMaxHostReadsPerFrame = 16;  // bounds the boundary's time on a flooding host
+
+template <class S, int N>
+class DeviceLoop {
+ public:
+  Status configure(const SuitConfig& suit, const LoopConfig& config, const LoopPorts& ports) {
+    if (!valid(config) || ports.clock == nullptr || ports.sensors == nullptr ||
+        ports.link == nullptr) {
+      return Status::kBadArgument;
+    }
+    const Status st = est_.configure(suit, config);
+    if (st != Status::kOk) return st;
+    config_ = config;
+    ports_ = ports;
+    period_us_ = period_us(config.rate_hz);
+    collect_us_ =
+        static_cast<hal::TimeUs>(static_cast<float>(period_us_) * config.collect_fraction);
+    hello_every_frames_ = static_cast<uint32_t>(config.rate_hz + 0.5f);
+    state_ = StreamState{};
+    state_.running = config.run_without_host;
+    frame_ = 0;
+    sequence_ = 0;
+    host_spoke_ = false;
+    next_us_ = ports.clock->now_us();
+    diag_ = DiagnosticsReport{};
+    diag_.start(next_us_);
+    frames_in_interval_ = 0;
+    send_start_delimiter();
+    send_hello();  // at boot, then once a second until the host speaks
+    return Status::kOk;
+  }
+
+  // One frame: waits for its instant, then the instant's work and the boundary's.
+  void run_frame() {
+    ports_.clock->sleep_until_us(next_us_);
+    const hal::TimeUs instant = next_us_;
+    if (state_.running) estimate(instant);
+    serve_boundary();
+    ++frame_;
+    next_us_ = instant + period_us_;
+    const hal::TimeUs now = ports_.clock->now_us();
+    if (now >= next_us_ + period_us_) {
+      const hal::TimeUs missed = (now - next_us_) / period_us_;
+      next_us_ += missed * period_us_;
+      if (state_.running) sequence_ += static_cast<uint32_t>(missed);
+      overruns_ += static_cast<uint32_t>(missed);
+    }
+  }
+
+  const Estimation<S, N>& estimation() const { return est_; }
+  const StreamState& state() const { return state_; }
+  uint32_t frame() const { return frame_; }        // loop frames since configure
+  uint32_t sequence() const { return sequence_; }  // estimated frames since Start
+  uint32_t overruns() const { return overruns_; }  // instants skipped after overlong frames
+  const DiagnosticsReport& diagnostics() const { return diag_; }
+  const protocol::PoseFrame& last_pose() const { return pose_; }
+  const protocol::DecoderStats& host_rx_stats() const { return decoder_.stats(); }
+  hal::TimeUs period() const { return period_us_; }
+
+ private:
+  void estimate(hal::TimeUs instant) {
+    hal::SensorSource& src = *ports_.sensors;
+    size_t n = 0;
+    src.begin_instant(instant);
+    src.collect(samples_, kSampleCapacity, &n, instant + collect_us_);
+    const AlignmentCounts c =
+        align_samples(samples_, n, instant, period_us_, est_.model(), frame_, &input_, &latest_);
+    diag_.add_dropped(c.dropped);
+    diag_.add_stale(c.stale);
+    const hal::TimeUs t0 = ports_.clock->now_us();
+    est_.step(input_);
+    const hal::TimeUs t1 = ports_.clock->now_us();
+    diag_.add_frame(static_cast<uint32_t>(t1 - t0));
+    encode_pose(est_.filter(), sequence_, instant, &pose_);
+    if (state_.streaming) send(pose_, true);
+    ++sequence_;
+    if (++frames_in_interval_ >= config_.diagnostics_every_frames) {
+      frames_in_interval_ = 0;
+      const uint32_t lost = ports_.losses != nullptr ? ports_.losses->lost_samples() : 0;
+      send(diag_.report(ports_.clock->now_us(), lost, decoder_.stats().total_errors()), false);
+    }
+  }
+
+  void serve_boundary() {
+    read_host();
+    for (size_t i = 0; i < command_count_; ++i) {
+      const protocol::AckResult result = handle_command(
+          commands_[i], config_.run_without_host, ports_.board, latest_, frame_, &est_, &state_);
+      send_ack(commands_[i], result);
+      if (state_.reboot && ports_.board != nullptr) {
+        state_.reboot = false;
+        ports_.board->reboot_to_bootloader();
+      }
+    }
+    command_count_ = 0;
+    if (state_.restart) {  // Start after a stop (or at first): frame 0 is the next instant
+      state_.restart = false;
+      sequence_ = 0;
+      frames_in_interval_ = 0;
+      diag_.start(ports_.clock->now_us());
+    }
+    if (!host_spoke_ && frame_ > 0 && frame_ % hello_every_frames_ == 0) send_hello();
+  }
+
+  void read_host() {
+    uint8_t chunk[kHostReadChunk];
+    for (int r = 0; r < kMaxHostReadsPerFrame; ++r) {
+      const hal::IoResult got = ports_.link->receive(chunk, sizeof chunk, 0);
+      if (!got.ok() || got.bytes == 0) break;
+      decoder_.push(protocol::ConstByteSpan(chunk, got.bytes), [this](const protocol::Message& m) {
+        if (m.type != protocol::MessageType::kCommand) return;  // only commands flow this way
+        host_spoke_ = true;
+        if (command_count_ < kMaxCommandsPerFrame) {
+          commands_[command_count_++] = m.command;
+        } else {
+          send_ack(m.command, protocol::AckResult::kBusy);
+        }
+      });
+    }
+  }
+
+  void send_ack(const protocol::Command& cmd, protocol::AckResult result) {
+    protocol::Ack ack;
+    ack.token = cmd.token;
+    ack.code = cmd.code;
+    ack.result = result;
+    send(ack, false);
+  }
+
+  void send_hello() {
+    protocol::DeviceHello h;
+    const BoardIdentity& b = config_.board;
+    h.firmware_major = b.firmware_major;
+    h.firmware_minor = b.firmware_minor;
+    h.firmware_patch = b.firmware_patch;
+    h.board_id = b.board_id;
+    for (size_t i = 0; b.name != nullptr && i < protocol::kBoardNameCapacity && b.name[i]; ++i) {
+      h.board_name[i] = b.name[i];  // NUL-padded, not necessarily terminated
+    }
+    h.topology_hash = est_.suit().topology_hash;
+    h.segment_count = static_cast<uint8_t>(est_.count());
+    h.frame_rate_hz = static_cast<uint16_t>(config_.rate_hz + 0.5f);
+    send(h, false);
+  }
+
+  // A lone 0x00 closes whatever partial frame the host's decoder holds (suit_link.hpp).
+  void send_start_delimiter() {
+    const uint8_t zero = protocol::kFrameDelimiter;
+    ports_.link->send_frame(&zero, 1);
+  }
+
+  template <class Payload>
+  void send(const Payload& payload, bool is_pose) {
+    if (!ports_.link->host_attached()) {
+      if (is_pose) diag_.add_link_drop();
+      return;
+    }
+    const protocol::EncodeResult e = protocol::encode_payload(payload, protocol::ByteSpan(wire_));
+    if (e.status != protocol::Status::kOk) return;
+    if (ports_.link->send_frame(wire_, e.size) != hal::IoStatus::kOk && is_pose) {
+      diag_.add_link_drop();
+    }
+  }
+
+  static constexpr size_t kSampleCapacity = 2 * N;  // room for a duplicate of every sensor
+
+  LoopConfig config_;
+  LoopPorts ports_;
+  Estimation<S, N> est_;
+  FrameInput<S, N> input_;
+  hal::SensorSample samples_[kSampleCapacity];
+  LatestSamples latest_;
+  protocol::FrameDecoder decoder_;
+  protocol::Command commands_[kMaxCommandsPerFrame];
+  size_t command_count_ = 0;
+  protocol::PoseFrame pose_;
+  uint8_t wire_[protocol::kMaxWireFrameSize] = {};
+  DiagnosticsReport diag_;
+  StreamState state_;
+  hal::TimeUs period_us_ = 10000;
+  hal::TimeUs collect_us_ = 7000;
+  hal::TimeUs next_us_ = 0;
+  uint32_t hello_every_frames_ = 100;
+  uint32_t frames_in_interval_ = 0;
+  uint32_t frame_ = 0;
+  uint32_t sequence_ = 0;
+  uint32_t overruns_ = 0;
+  bool host_spoke_ = false;
+};
+
+}  // namespace suitkf::firmware

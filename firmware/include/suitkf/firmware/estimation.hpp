@@ -1,0 +1,107 @@
+// The estimation state the device loop owns: the suit's body model in RAM (its mountings change
+// on calibration), the constraint table, the filter, and the per-segment knobs the host may set.
+// A reset re-initialises the filter from the next samples and re-applies the knobs.
+#pragma once
+
+#include <cstdint>
+
+#include "suitkf/estimator/constraint_table.hpp"
+#include "suitkf/estimator/skeleton_filter.hpp"
+#include "suitkf/firmware/loop_config.hpp"
+#include "suitkf/firmware/mounting_calibration.hpp"
+#include "suitkf/firmware/suit_config.hpp"
+
+namespace suitkf::firmware {
+
+template <class S, int N>
+class Estimation {
+ public:
+  Status configure(const SuitConfig& suit, const LoopConfig& config) {
+    if (suit.segments == nullptr || suit.count <= 0 || suit.count > N) return Status::kBadArgument;
+    suit_ = &suit;
+    Status st = model_.assign(suit.segments, suit.count);
+    if (st != Status::kOk) return st;
+    for (int i = 0; i < suit.count; ++i) {
+      if (suit.joints != nullptr) model_.segments[i].joint = suit.joints[i];
+      if (suit.sensor_ids != nullptr) {
+        model_.segments[i].has_sensor = suit.sensor_ids[i] != kNoSensorId;
+      }
+    }
+    settings_ = config.filter;
+    settings_.rate_hz = config.rate_hz;
+    constraint_settings_ = config.constraints;
+    use_constraints_ = config.use_constraints;
+    for (int i = 0; i < suit.count; ++i) {
+      uncertainty_[i] = settings_.measurement_uncertainty;
+      weight_[i] = constraint_settings_.weight;
+    }
+    return reset();
+  }
+
+  // Back to the state before the first sample, keeping the mountings and the knobs.
+  Status reset() {
+    if (use_constraints_) {
+      const Status st = constraints_.configure(model_, constraint_settings_);
+      if (st != Status::kOk) return st;
+    }
+    const Status st =
+        filter_.configure(&model_, settings_, use_constraints_ ? &constraints_ : nullptr);
+    if (st != Status::kOk) return st;
+    for (int i = 0; i < model_.count; ++i) {
+      filter_.set_measurement_uncertainty(i, S(uncertainty_[i]));
+      if (use_constraints_) apply_weight(i);
+    }
+    return Status::kOk;
+  }
+
+  void step(const FrameInput<S, N>& input) { filter_.step(input); }
+
+  // Per-segment knobs; `segment` is an index below count() (the command handler resolves "all").
+  Status set_uncertainty(int segment, float value) {
+    if (segment < 0 || segment >= model_.count || !(value >= 0.0f)) return Status::kBadArgument;
+    uncertainty_[segment] = value;
+    return filter_.set_measurement_uncertainty(segment, S(value));
+  }
+  Status set_constraint_weight(int segment, float value) {
+    if (segment < 0 || segment >= model_.count || !(value >= 0.0f)) return Status::kBadArgument;
+    weight_[segment] = value;
+    if (use_constraints_) apply_weight(segment);
+    return Status::kOk;
+  }
+
+  // Solves the mountings from the samples of the last frame and restarts the filter on them, so
+  // that it does not glide from the old mounting to the new one. Returns the number calibrated.
+  int calibrate(bool t_pose, const LatestSamples& latest, uint32_t frame) {
+    const float(*reference)[4] = t_pose ? suit_->t_pose : suit_->n_pose;
+    if (reference == nullptr) return 0;
+    const int n = calibrate_mounting(reference, latest, frame, 1, &model_);
+    if (n > 0 && reset() != Status::kOk) return 0;
+    return n;
+  }
+
+  int count() const { return model_.count; }
+  const BodyModel<N>& model() const { return model_; }
+  const SkeletonFilter<S, N>& filter() const { return filter_; }
+  const SuitConfig& suit() const { return *suit_; }
+  float uncertainty(int i) const { return uncertainty_[i]; }
+  float constraint_weight(int i) const { return weight_[i]; }
+
+ private:
+  void apply_weight(int segment) {
+    ConstraintSettings c = constraint_settings_;
+    c.weight = weight_[segment];
+    constraints_.set_weights(segment, c);
+  }
+
+  const SuitConfig* suit_ = nullptr;
+  BodyModel<N> model_;
+  ConstraintTable<S, N> constraints_;
+  SkeletonFilter<S, N> filter_;
+  FilterSettings settings_;
+  ConstraintSettings constraint_settings_;
+  bool use_constraints_ = true;
+  float uncertainty_[N] = {};
+  float weight_[N] = {};
+};
+
+}  // namespace suitkf::firmware

@@ -1,0 +1,154 @@
+// A SensorSource over one UART that carries Xbus MTData2 messages from several sensors, told
+// apart by their bus identifier (xbus_bus_framer.hpp). The sensors are sampled together by the
+// bus master and stamp each sample with its SampleTimeFine (10 kHz ticks); this source maps that
+// time onto the board Clock: the first sample after the first instant defines the offset, so
+// the samples of the n-th sensor instant carry exactly the loop's n-th instant time when both run
+// at the same rate. A sample stamped half a period or more after the current instant belongs to
+// the next one: it is held back and collection ends, so a source that is ahead never smears two
+// instants into one frame.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "suitkf/firmware/board_control.hpp"
+#include "suitkf/firmware/suit_config.hpp"
+#include "suitkf/firmware/xbus_bus_framer.hpp"
+#include "suitkf/hal/byte_port.hpp"
+#include "suitkf/hal/clock.hpp"
+#include "suitkf/hal/sensor_source.hpp"
+
+namespace suitkf::firmware {
+
+inline constexpr int kMaxBusIds = 64;  // BIDs 1..63 name sensors
+
+class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
+ public:
+  // The suit's sensor_ids say which BID each segment's sensor has; rate_hz is the sensors'
+  // sampling rate (the loop's).
+  XbusBusSource(hal::BytePort* port, const hal::Clock* clock, const SuitConfig& suit, float rate_hz)
+      : port_(port), clock_(clock), half_period_us_(static_cast<hal::TimeUs>(5e5f / rate_hz)) {
+    for (int i = 0; i < kMaxBusIds; ++i) segment_for_bid_[i] = kUnmapped;
+    for (int i = 0; i < suit.count && suit.sensor_ids != nullptr; ++i) {
+      const uint8_t bid = suit.sensor_ids[i];
+      if (bid == kNoSensorId || bid >= kMaxBusIds) continue;
+      segment_for_bid_[bid] = static_cast<uint8_t>(i);
+      ++sensor_count_;
+    }
+  }
+
+  hal::IoStatus begin_instant(hal::TimeUs now_us) override {
+    instant_us_ = now_us;
+    return hal::IoStatus::kOk;
+  }
+
+  hal::IoStatus collect(hal::SensorSample* out, size_t capacity, size_t* count,
+                        hal::TimeUs deadline_us) override {
+    *count = 0;
+    size_t fresh = 0;
+    if (has_held_) {
+      if (held_.timestamp_us >= instant_us_ + half_period_us_) return hal::IoStatus::kOk;
+      has_held_ = false;
+      if (capacity > 0) out[(*count)++] = held_;
+      ++fresh;
+    }
+    for (;;) {
+      if (!drain_framer(out, capacity, count, &fresh)) return hal::IoStatus::kOk;  // next instant
+      if (fresh >= sensor_count_ || *count >= capacity) return hal::IoStatus::kOk;
+      const hal::TimeUs now = clock_->now_us();
+      if (now >= deadline_us) return hal::IoStatus::kOk;
+      // Waits at most 1 ms (the BytePort's granularity) so that the deadline is kept to within it;
+      // the loop's collection window ends well before the next instant.
+      uint8_t chunk[kReadChunk];
+      const size_t room = framer_.room() < kReadChunk ? framer_.room() : kReadChunk;
+      const hal::IoResult r = port_->read(chunk, room, 1);
+      if (r.bytes > 0) {
+        framer_.write(chunk, r.bytes);
+        bytes_ += r.bytes;
+      }
+      if (r.status == hal::IoStatus::kOverflow) ++overflows_;
+    }
+  }
+
+  uint32_t lost_samples() const override {
+    return framer_.counters().bad_frames + unusable_ + overflows_;
+  }
+  const XbusBusCounters& bus_counters() const { return framer_.counters(); }
+  uint32_t bytes_received() const { return bytes_; }
+
+ private:
+  static constexpr uint8_t kUnmapped = 0xFF;
+  static constexpr size_t kReadChunk = 32;
+  // A sample stamped further ahead of the loop than this is not of the next instant but corrupt
+  // (or the sensor clock jumped); holding it would stall the source.
+  static constexpr hal::TimeUs kMaxLeadUs = 1000000;
+
+  // Moves decoded samples of this instant to `out`; false when one of the next instant turned up
+  // (it is held back).
+  bool drain_framer(hal::SensorSample* out, size_t capacity, size_t* count, size_t* fresh) {
+    while (*count < capacity) {
+      uint8_t bid = 0;
+      sensors::OrientationSample s;
+      const sensors::DecodeStatus st = framer_.poll(&bid, &s);
+      if (st == sensors::DecodeStatus::kNeedMore) return true;
+      if (st != sensors::DecodeStatus::kOk) continue;
+      if (bid >= kMaxBusIds || segment_for_bid_[bid] == kUnmapped) {
+        ++unusable_;
+        continue;
+      }
+      hal::SensorSample h;
+      h.segment = segment_for_bid_[bid];
+      h.sensor_id = bid;
+      h.status = hal::SampleStatus::kFresh;
+      h.timestamp_us = to_clock(s);
+      for (int k = 0; k < 4; ++k) h.q_wxyz[k] = s.q_wxyz[k];
+      h.has_rate = s.has_rate;
+      for (int k = 0; k < 3; ++k) h.rate_rad_s[k] = s.rate_rad_s[k];
+      if (h.timestamp_us >= instant_us_ + kMaxLeadUs) {  // a corrupt time: never hold it
+        ++unusable_;
+        continue;
+      }
+      if (h.timestamp_us >= instant_us_ + half_period_us_) {
+        held_ = h;
+        has_held_ = true;
+        return false;
+      }
+      out[(*count)++] = h;
+      ++*fresh;
+    }
+    return true;
+  }
+
+  // Sensor time (32-bit microseconds, wraps every 71.6 min) unwrapped and mapped onto the Clock.
+  hal::TimeUs to_clock(const sensors::OrientationSample& s) {
+    if (!s.has_timestamp) return instant_us_;  // no time: take it as this instant's
+    if (!synced_) {
+      synced_ = true;
+      last_sensor_us_ = s.timestamp_us;
+      sensor_us_ = 0;
+      offset_us_ = instant_us_;
+    }
+    sensor_us_ += static_cast<int32_t>(s.timestamp_us - last_sensor_us_);
+    last_sensor_us_ = s.timestamp_us;
+    return offset_us_ + static_cast<hal::TimeUs>(sensor_us_);
+  }
+
+  hal::BytePort* port_;
+  const hal::Clock* clock_;
+  hal::TimeUs half_period_us_;
+  XbusBusFramer framer_;
+  uint8_t segment_for_bid_[kMaxBusIds];
+  size_t sensor_count_ = 0;
+  hal::TimeUs instant_us_ = 0;
+  hal::SensorSample held_;
+  bool has_held_ = false;
+  bool synced_ = false;
+  uint32_t last_sensor_us_ = 0;
+  int64_t sensor_us_ = 0;  // sensor time since the first sample
+  hal::TimeUs offset_us_ = 0;
+  uint32_t unusable_ = 0;
+  uint32_t overflows_ = 0;
+  uint32_t bytes_ = 0;
+};
+
+}  // namespace suitkf::firmware

@@ -1,0 +1,368 @@
+// The device loop on the host, with a scripted fake clock, sensor source and host link: frame
+// timing, stale flags for a missing sensor, commands applied at the frame boundary with an Ack,
+// the mounting calibration, diagnostics and the hello.
+#include "suitkf/firmware/device_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fakes/fake_clock.hpp"
+#include "fakes/fake_host_link.hpp"
+#include "fakes/fake_sensor_source.hpp"
+
+namespace suitkf::firmware {
+namespace {
+
+using fakes::FakeClock;
+using fakes::FakeHostLink;
+using fakes::FakeSensorSource;
+using protocol::MessageType;
+
+// A root and three segments below it; the last one carries no sensor.
+constexpr Segment kChain[] = {
+    {"root", kNoParent, {0, 0, 0}, true, {1, 0, 0, 0}, {}},
+    {"a", 0, {0, 0.3f, 0}, true, {1, 0, 0, 0}, {}},
+    {"b", 1, {0, 0.3f, 0}, true, {1, 0, 0, 0}, {}},
+    {"c", 2, {0, 0.3f, 0}, false, {1, 0, 0, 0}, {}},
+};
+constexpr uint8_t kChainIds[] = {1, 2, 3, kNoSensorId};
+constexpr float kS = 0.70710678f;
+// N-pose references: b turned +90 deg about Z (as a right arm hanging down).
+constexpr float kChainNPose[4][4] = {{1, 0, 0, 0}, {1, 0, 0, 0}, {kS, 0, 0, kS}, {kS, 0, 0, kS}};
+constexpr SuitConfig kChainSuit = {
+    kChain, nullptr, 4, kChainIds, kChainNPose, kChainNPose, topology_hash(kChain, 4)};
+constexpr int kN = 4;
+constexpr size_t kSensors = 3;
+
+Quat<double> axis_angle(double x, double y, double z, double angle) {
+  const double n = std::sqrt(x * x + y * y + z * z);
+  const double s = std::sin(angle / 2) / n;
+  return Quat<double>(std::cos(angle / 2), x * s, y * s, z * s);
+}
+Quat<double> to_quat(const float q[4]) { return Quat<double>(q[0], q[1], q[2], q[3]); }
+Quat<double> from_q14(const protocol::SegmentPose& p) {
+  return Quat<double>(
+      protocol::from_q14(p.q_world_segment_q14[0]), protocol::from_q14(p.q_world_segment_q14[1]),
+      protocol::from_q14(p.q_world_segment_q14[2]), protocol::from_q14(p.q_world_segment_q14[3]));
+}
+
+hal::SensorSample sample(int segment, const Quat<double>& q, hal::TimeUs t) {
+  hal::SensorSample s;
+  s.segment = static_cast<uint8_t>(segment);
+  s.sensor_id = static_cast<uint8_t>(segment + 1);
+  s.status = hal::SampleStatus::kFresh;
+  s.timestamp_us = t;
+  for (int k = 0; k < 4; ++k) s.q_wxyz[k] = static_cast<float>(q[k]);
+  return s;
+}
+
+// Each sensed segment swinging about its own axis (not at constant rate, so that a filtering
+// loop lags it): q_world_sensor of segment i at instant k.
+Quat<double> moving(int segment, int instant) {
+  return axis_angle(segment == 0 ? 1 : 0, segment == 1 ? 1 : 0, segment == 2 ? 1 : 0,
+                    0.4 * (segment + 1) * std::sin(0.2 * instant + 0.5));
+}
+
+struct Rig {
+  FakeClock clock;
+  FakeHostLink link;
+  FakeSensorSource source;
+  DeviceLoop<double, kN> loop;
+  LoopConfig config;
+
+  explicit Rig(FakeSensorSource::Script script, bool run_without_host = true)
+      : source(&clock, kSensors, std::move(script)) {
+    config.rate_hz = 100.0f;
+    config.run_without_host = run_without_host;
+    config.diagnostics_every_frames = 10;
+    config.use_constraints = false;  // a free chain: its poses are the inputs' own
+    config.board.name = "test-board";
+    config.board.board_id = 7;
+    LoopPorts ports;
+    ports.clock = &clock;
+    ports.sensors = &source;
+    ports.link = &link;
+    EXPECT_EQ(loop.configure(kChainSuit, config, ports), Status::kOk);
+  }
+  void run(int frames) {
+    for (int i = 0; i < frames; ++i) loop.run_frame();
+  }
+  std::vector<protocol::Message> poses() const { return link.of_type(MessageType::kPoseFrame); }
+};
+
+FakeSensorSource::Script all_sensors() {
+  return [](int instant, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s) out->push_back(sample(s, moving(s, instant), t));
+  };
+}
+
+protocol::Command command(protocol::CommandCode code, uint16_t token) {
+  protocol::Command c;
+  c.code = code;
+  c.token = token;
+  return c;
+}
+
+TEST(DeviceLoop, RejectsARateOutsideSixtyToOneThousandHertz) {
+  FakeClock clock;
+  FakeHostLink link;
+  FakeSensorSource source(&clock, kSensors, all_sensors());
+  DeviceLoop<double, kN> loop;
+  LoopPorts ports{&clock, &source, &link, nullptr, nullptr};
+  LoopConfig c;
+  c.rate_hz = 59.0f;
+  EXPECT_EQ(loop.configure(kChainSuit, c, ports), Status::kBadArgument);
+  c.rate_hz = 1001.0f;
+  EXPECT_EQ(loop.configure(kChainSuit, c, ports), Status::kBadArgument);
+  c.rate_hz = 1000.0f;
+  EXPECT_EQ(loop.configure(kChainSuit, c, ports), Status::kOk);
+  EXPECT_EQ(loop.period(), 1000u);
+}
+
+TEST(DeviceLoop, SendsTheHelloAtBootAndEverySecondUntilTheHostSpeaks) {
+  Rig rig(all_sensors());
+  rig.run(250);
+  auto hellos = rig.link.of_type(MessageType::kDeviceHello);
+  ASSERT_EQ(hellos.size(), 3u);  // frames 0, 100, 200
+  EXPECT_EQ(hellos[0].hello.board_id, 7);
+  EXPECT_EQ(std::string(hellos[0].hello.board_name), "test-board");
+  EXPECT_EQ(hellos[0].hello.segment_count, 4);
+  EXPECT_EQ(hellos[0].hello.frame_rate_hz, 100);
+  EXPECT_EQ(hellos[0].hello.topology_hash, kChainSuit.topology_hash);
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(250);
+  EXPECT_EQ(rig.link.of_type(MessageType::kDeviceHello).size(), 3u);
+}
+
+TEST(DeviceLoop, AMissingSensorIsFlaggedStaleAndNeverStallsTheLoop) {
+  // Sensor of segment 1 never answers: the source waits out every deadline for it.
+  Rig rig([](int instant, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    out->push_back(sample(0, moving(0, instant), t));
+    out->push_back(sample(2, moving(2, instant), t));
+  });
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  const hal::TimeUs start = rig.clock.now_us();
+  rig.run(51);
+  // 51 frames, 50 periods: the frame starts stay on the 10 ms grid despite the waits.
+  EXPECT_EQ(rig.loop.overruns(), 0u);
+  EXPECT_GE(rig.clock.now_us() - start, 500000u);
+  EXPECT_LT(rig.clock.now_us() - start, 510000u);
+  const auto poses = rig.poses();
+  ASSERT_EQ(poses.size(), 50u);  // frame 0 ran before the Start was read
+  for (size_t i = 1; i < poses.size(); ++i) {
+    EXPECT_EQ(poses[i].pose.sequence, poses[i - 1].pose.sequence + 1);
+  }
+  const protocol::PoseFrame& last = poses.back().pose;
+  EXPECT_EQ(last.segments[0].status, protocol::SegmentStatus::kFresh);
+  EXPECT_EQ(last.segments[1].status, protocol::SegmentStatus::kPredicted);
+  EXPECT_EQ(last.segments[2].status, protocol::SegmentStatus::kFresh);
+  EXPECT_EQ(last.segments[3].status, protocol::SegmentStatus::kNoSensor);
+  EXPECT_EQ(rig.loop.diagnostics().stale(), 51u);  // one segment-frame per frame
+  const auto diags = rig.link.of_type(MessageType::kDiagnostics);
+  ASSERT_EQ(diags.size(), 5u);  // every 10 frames
+  EXPECT_EQ(diags.back().diagnostics.stale_samples, 50u);
+  EXPECT_NEAR(diags.back().diagnostics.frame_rate_hz_x100, 10000, 150);
+}
+
+TEST(DeviceLoop, ALateSampleOfAnEarlierInstantIsDroppedNotFused) {
+  Rig rig([](int instant, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    out->push_back(sample(0, moving(0, instant), t));
+    out->push_back(sample(1, moving(1, instant), t));
+    // Segment 2's sample is a frame old.
+    out->push_back(sample(2, moving(2, instant), t - 10000));
+  });
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(20);
+  const protocol::PoseFrame& last = rig.poses().back().pose;
+  EXPECT_EQ(last.segments[1].status, protocol::SegmentStatus::kFresh);
+  EXPECT_EQ(last.segments[2].status, protocol::SegmentStatus::kPredicted);
+  EXPECT_EQ(rig.loop.diagnostics().dropped(), 20u);
+  EXPECT_EQ(rig.loop.diagnostics().stale(), 20u);
+}
+
+TEST(DeviceLoop, ACommandArrivingMidFrameIsAppliedAtTheNextBoundaryWithAnAck) {
+  // The host sets uncertainty 0 while instant 30 is being collected. Frame 30 must still be
+  // filtered (it lags the moving input), the Ack must follow its pose frame, and from frame 31 on
+  // the output is the input exactly (uncertainty 0 reproduces the input).
+  FakeHostLink* link = nullptr;
+  Rig rig([&link](int instant, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s) out->push_back(sample(s, moving(s, instant), t));
+    if (instant == 30) {
+      protocol::Command c = command(protocol::CommandCode::kSetUncertainty, 42);
+      c.segment = protocol::kAllSegments;
+      c.value = 0.0f;
+      link->inject_command(c);
+    }
+  });
+  link = &rig.link;
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(40);
+  const auto& msgs = rig.link.received();
+  size_t ack_at = 0, pose30_at = 0, pose31_at = 0;
+  for (size_t i = 0; i < msgs.size(); ++i) {
+    if (msgs[i].type == MessageType::kAck && msgs[i].ack.token == 42) ack_at = i;
+    if (msgs[i].type == MessageType::kPoseFrame && msgs[i].pose.sequence == 30) pose30_at = i;
+    if (msgs[i].type == MessageType::kPoseFrame && msgs[i].pose.sequence == 31) pose31_at = i;
+  }
+  ASSERT_GT(ack_at, 0u);
+  EXPECT_EQ(msgs[ack_at].ack.result, protocol::AckResult::kOk);
+  EXPECT_EQ(msgs[ack_at].ack.code, protocol::CommandCode::kSetUncertainty);
+  EXPECT_LT(pose30_at, ack_at);
+  EXPECT_GT(pose31_at, ack_at);
+  // Frame 30 lags the input; frame 31 is the input to Q14 resolution (sequence n is instant n:
+  // the loop estimates from boot and Start only opens the stream).
+  EXPECT_GT(angle_between_rad(from_q14(msgs[pose30_at].pose.segments[2]), moving(2, 30)), 1e-3);
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_LT(angle_between_rad(from_q14(msgs[pose31_at].pose.segments[s]), moving(s, 31)), 2e-4)
+        << s;
+  }
+  EXPECT_FLOAT_EQ(rig.loop.estimation().uncertainty(1), 0.0f);
+}
+
+TEST(DeviceLoop, StopEndsThePoseStreamAtTheBoundaryAndStartResumesIt) {
+  FakeHostLink* link = nullptr;
+  Rig rig([&link](int instant, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s) out->push_back(sample(s, moving(s, instant), t));
+    if (instant == 10) link->inject_command(command(protocol::CommandCode::kStop, 5));
+  });
+  link = &rig.link;
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(20);
+  const auto poses = rig.poses();
+  ASSERT_FALSE(poses.empty());
+  EXPECT_EQ(poses.back().pose.sequence, 10u);  // the frame the Stop arrived in is still sent
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 6));
+  rig.run(5);
+  EXPECT_EQ(rig.poses().size(), poses.size() + 4);
+  EXPECT_EQ(rig.link.of_type(MessageType::kAck).size(), 3u);
+}
+
+TEST(DeviceLoop, WithoutRunWithoutHostNothingIsSampledBeforeStartAndFrameZeroFollowsIt) {
+  Rig rig(all_sensors(), /*run_without_host=*/false);
+  rig.run(10);
+  EXPECT_EQ(rig.source.instants(), 0);
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(5);  // the Start is read at the first boundary; four instants follow
+  EXPECT_EQ(rig.source.instants(), 4);
+  const auto poses = rig.poses();
+  ASSERT_EQ(poses.size(), 4u);
+  EXPECT_EQ(poses.front().pose.sequence, 0u);
+  // Frame 0 is initialised from its samples exactly (the first sample of each segment).
+  EXPECT_LT(angle_between_rad(from_q14(poses.front().pose.segments[1]), moving(1, 0)), 2e-4);
+}
+
+TEST(DeviceLoop, RejectsBadSegmentsAndUnsupportedCommandsWithTheirAckResult) {
+  Rig rig(all_sensors());
+  protocol::Command c = command(protocol::CommandCode::kSetConstraintWeight, 9);
+  c.segment = 4;  // the chain has segments 0..3
+  c.value = 1.0f;
+  rig.link.inject_command(c);
+  protocol::Command reboot = command(protocol::CommandCode::kRebootToBootloader, 10);
+  reboot.magic = protocol::kBootloaderMagic;
+  rig.link.inject_command(reboot);
+  rig.run(2);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 2u);
+  EXPECT_EQ(acks[0].ack.result, protocol::AckResult::kBadArgument);
+  EXPECT_EQ(acks[1].ack.result, protocol::AckResult::kUnsupported);  // no BoardControl
+}
+
+class FakeBoard final : public BoardControl {
+ public:
+  bool has_bootloader() const override { return true; }
+  void reboot_to_bootloader() override { ++reboots; }
+  int reboots = 0;
+};
+
+TEST(DeviceLoop, RebootToBootloaderIsAckedBeforeTheBoardReboots) {
+  FakeClock clock;
+  FakeHostLink link;
+  FakeSensorSource source(&clock, kSensors, all_sensors());
+  FakeBoard board;
+  DeviceLoop<double, kN> loop;
+  ASSERT_EQ(loop.configure(kChainSuit, LoopConfig{}, {&clock, &source, &link, &board, nullptr}),
+            Status::kOk);
+  protocol::Command reboot = command(protocol::CommandCode::kRebootToBootloader, 10);
+  reboot.magic = protocol::kBootloaderMagic;
+  link.inject_command(reboot);
+  loop.run_frame();
+  ASSERT_EQ(link.of_type(MessageType::kAck).size(), 1u);
+  EXPECT_EQ(link.of_type(MessageType::kAck)[0].ack.result, protocol::AckResult::kOk);
+  EXPECT_EQ(board.reboots, 1);
+}
+
+TEST(DeviceLoop, CalibrationInNPoseRecoversAKnownMountingRotation) {
+  // Each sensor sits on its segment at a known, arbitrary mounting; the wearer holds the N-pose,
+  // so each sensor reports q_world_sensor = q_world_segment_npose (x) conj(q_sensor_segment).
+  const Quat<double> mount[3] = {axis_angle(1, 2, 3, 1.1), axis_angle(-2, 0.5, 1, 2.4),
+                                 axis_angle(0.3, -1, 0.2, 0.7)};
+  Rig rig([&mount](int, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s) {
+      out->push_back(sample(s, multiply(to_quat(kChainNPose[s]), conjugate(mount[s])), t));
+    }
+  });
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(5);
+  // Before calibration, segment b's pose is its sensor's orientation, far from the N-pose.
+  EXPECT_GT(
+      angle_between_rad(from_q14(rig.poses().back().pose.segments[2]), to_quat(kChainNPose[2])),
+      0.3);
+  protocol::Command cal = command(protocol::CommandCode::kCalibrateMounting, 3);
+  cal.pose = protocol::CalibrationPose::kNPose;
+  rig.link.inject_command(cal);
+  rig.run(10);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 2u);
+  EXPECT_EQ(acks[1].ack.result, protocol::AckResult::kOk);
+  for (int s = 0; s < 3; ++s) {
+    const Quat<double> solved = to_quat(rig.loop.estimation().model().segments[s].q_sensor_segment);
+    EXPECT_LT(angle_between_rad(solved, mount[s]), 1e-5) << s;  // float rounding only
+    EXPECT_LT(
+        angle_between_rad(from_q14(rig.poses().back().pose.segments[s]), to_quat(kChainNPose[s])),
+        2e-4)
+        << s;
+  }
+}
+
+TEST(DeviceLoop, CalibrationBeforeStartIsBusy) {
+  Rig rig(all_sensors(), /*run_without_host=*/false);
+  rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 3));
+  rig.run(1);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 1u);
+  EXPECT_EQ(acks[0].ack.result, protocol::AckResult::kBusy);
+}
+
+TEST(DeviceLoop, AnOverlongFrameSkipsTheInstantsItMissed) {
+  FakeClock* clock = nullptr;
+  Rig rig([&clock](int instant, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s) out->push_back(sample(s, moving(s, instant), t));
+    // 2.5 periods stuck in this frame: the next instant's whole period passes (skipped), the one
+    // after it has begun (run late).
+    if (instant == 5) clock->advance(25000);
+  });
+  clock = &rig.clock;
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(10);
+  EXPECT_EQ(rig.loop.overruns(), 1u);
+  const auto poses = rig.poses();
+  bool gap = false;
+  for (size_t i = 1; i < poses.size(); ++i) {
+    if (poses[i].pose.sequence == poses[i - 1].pose.sequence + 2) gap = true;
+  }
+  EXPECT_TRUE(gap);
+}
+
+TEST(DeviceLoop, FramesWithNoHostAttachedAreCountedAsDropped) {
+  Rig rig(all_sensors());
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(3);
+  rig.link.set_attached(false);
+  rig.run(7);
+  EXPECT_EQ(rig.loop.diagnostics().link_dropped(), 7u);
+}
+
+}  // namespace
+}  // namespace suitkf::firmware

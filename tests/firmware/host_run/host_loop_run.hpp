@@ -1,0 +1,53 @@
+// The device loop of the boards, run on the host over fakes: the same XbusBusSource over a byte
+// port that serves the prepared sensor stream, a fake clock, and a fake host link that sends
+// Start and then `after_start` (as the QEMU runner does: all are read at the first frame
+// boundary) and keeps every pose frame. The QEMU images run the same
+// code on the same bytes, so their pose frames can be compared frame by frame.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fakes/fake_byte_port.hpp"
+#include "fakes/fake_clock.hpp"
+#include "fakes/fake_host_link.hpp"
+#include "suitkf/boards/board_loop_config.hpp"
+#include "suitkf/boards/suit_definition.hpp"
+#include "suitkf/firmware/device_loop.hpp"
+#include "suitkf/firmware/xbus_bus_source.hpp"
+
+namespace suitkf::firmware_test {
+
+template <class S>
+std::vector<protocol::PoseFrame> run_host_loop(
+    const std::vector<uint8_t>& sensor_bytes, int frames,
+    const std::vector<protocol::Command>& after_start = {}) {
+  using namespace suitkf;
+  fakes::FakeClock clock;
+  fakes::FakeBytePort port(&clock, sensor_bytes, 32);
+  fakes::FakeHostLink link;
+  firmware::XbusBusSource source(&port, &clock, boards::kSuit, boards::kSuitRateHz);
+  static firmware::DeviceLoop<S, boards::kSuitSegments> loop;  // large: not on the stack
+  firmware::LoopPorts ports;
+  ports.clock = &clock;
+  ports.sensors = &source;
+  ports.link = &link;
+  ports.losses = &source;
+  std::vector<protocol::PoseFrame> out;
+  if (loop.configure(boards::kSuit, boards::board_loop_config("host"), ports) != Status::kOk) {
+    return out;
+  }
+  protocol::Command start;
+  start.code = protocol::CommandCode::kStart;
+  start.token = 1;
+  link.inject_command(start);
+  for (const protocol::Command& c : after_start) link.inject_command(c);
+  // One frame to read the Start, then one per row of input.
+  for (int i = 0; i <= frames; ++i) loop.run_frame();
+  for (const auto& m : link.received()) {
+    if (m.type == protocol::MessageType::kPoseFrame) out.push_back(m.pose);
+  }
+  return out;
+}
+
+}  // namespace suitkf::firmware_test

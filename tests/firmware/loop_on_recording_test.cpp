@@ -1,0 +1,96 @@
+// The whole device side on the host, on real data: the 16-IMU recording of data/suit as an Xbus
+// byte stream, through XbusBusSource and the DeviceLoop, gives exactly the pose frames of the
+// filter run directly on the same samples (the loop adds no error of its own), with the two
+// silent shoulder sensors predicted and flagged.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "host_run/host_loop_run.hpp"
+#include "host_run/suit_stream.hpp"
+#include "suitkf/io/gyro_alignment.hpp"
+#include "suitkf/io/suit_recording.hpp"
+
+namespace suitkf::firmware_test {
+namespace {
+
+constexpr int kFrames = 200;
+const char* const kRecording = SUITKF_DATA_DIR "/suit/qmt_fullbody_16imu_100hz.csv";
+
+TEST(LoopOnRecording, PoseFramesEqualTheFilterRunDirectlyOnTheSameSamples) {
+  SuitStream stream;
+  std::string error;
+  SuitStreamOptions options;
+  options.frames = kFrames;
+  ASSERT_TRUE(make_suit_stream(kRecording, options, &stream, &error)) << error;
+  EXPECT_EQ(stream.sensors_per_frame, 15);
+  const std::vector<protocol::PoseFrame> poses = run_host_loop<float>(stream.bytes, kFrames);
+  ASSERT_EQ(poses.size(), static_cast<size_t>(kFrames));
+
+  // The reference: the estimator alone, with the loop's suit, settings and constraints.
+  io::SuitRecording rec;
+  ASSERT_TRUE(io::load_suit_recording(kRecording, &rec, nullptr));
+  io::apply_gyro_alignment(io::fit_gyro_alignment(rec), &rec);
+  constexpr int N = boards::kSuitSegments;
+  BodyModel<N> model;
+  ASSERT_EQ(model.assign(topologies::kSuit23, N), Status::kOk);
+  topologies::apply_joints(model.segments, topologies::kSuit23Joints, N);
+  const firmware::LoopConfig config = boards::board_loop_config("host");
+  static ConstraintTable<float, N> constraints;
+  ASSERT_EQ(constraints.configure(model, config.constraints), Status::kOk);
+  static SkeletonFilter<float, N> filter;
+  FilterSettings settings = config.filter;
+  settings.rate_hz = config.rate_hz;
+  ASSERT_EQ(filter.configure(&model, settings, &constraints), Status::kOk);
+  int mismatches = 0;
+  for (int r = 0; r < kFrames; ++r) {
+    FrameInput<float, N> in;
+    for (int s = 0; s < rec.segment_count(); ++s) {
+      const int seg = io::suit23_segment_for(rec.segment_names[s]);
+      if (seg < 0 || boards::kSuitSensorIds[seg] == 0) continue;
+      const auto& x = rec.at(r, s);
+      auto& o = in.sensors[seg];
+      o.q_world_sensor = Quat<float>(float(x.q_wxyz[0]), float(x.q_wxyz[1]), float(x.q_wxyz[2]),
+                                     float(x.q_wxyz[3]));
+      o.rate_sensor_rad_s =
+          Vec3<float>(float(x.gyr_rad_s[0]), float(x.gyr_rad_s[1]), float(x.gyr_rad_s[2]));
+      o.flags = kHasOrientation | kHasRate;
+    }
+    filter.step(in);
+    const protocol::PoseFrame& p = poses[r];
+    ASSERT_EQ(p.sequence, static_cast<uint32_t>(r));
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k < 4; ++k) {
+        mismatches +=
+            p.segments[i].q_world_segment_q14[k] != protocol::to_q14(filter.q_world_segment(i)[k]);
+      }
+    }
+    EXPECT_EQ(p.segments[7].status, protocol::SegmentStatus::kPredicted);  // RightShoulder
+    EXPECT_EQ(p.segments[0].status, protocol::SegmentStatus::kFresh);      // Pelvis
+    EXPECT_EQ(p.segments[2].status, protocol::SegmentStatus::kNoSensor);   // L3
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(LoopOnRecording, ASensorDropoutIsPredictedThenPicksUpAgain) {
+  SuitStream stream;
+  std::string error;
+  SuitStreamOptions options;
+  options.frames = 120;
+  options.dropout_segment = 16;  // RightLowerLeg
+  options.dropout_from = 40;
+  options.dropout_to = 60;
+  ASSERT_TRUE(make_suit_stream(kRecording, options, &stream, &error)) << error;
+  const auto poses = run_host_loop<float>(stream.bytes, options.frames);
+  ASSERT_EQ(poses.size(), 120u);
+  for (int r = 0; r < 120; ++r) {
+    const bool out = r >= 40 && r < 60;
+    EXPECT_EQ(poses[r].segments[16].status,
+              out ? protocol::SegmentStatus::kPredicted : protocol::SegmentStatus::kFresh)
+        << r;
+    EXPECT_EQ(poses[r].segments[17].status, protocol::SegmentStatus::kFresh) << r;
+  }
+}
+
+}  // namespace
+}  // namespace suitkf::firmware_test

@@ -1,0 +1,33 @@
+// Runs qemu-system-arm with the image's two UARTs on Unix sockets this process serves: the
+// sensor UART gets a prepared byte stream, the host-link UART gets the host's bytes and its
+// output is captured until QEMU exits (the image ends itself through semihosting).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace suitkf::firmware_test {
+
+struct QemuRun {
+  std::string qemu = "qemu-system-arm";
+  std::string machine;  // -M
+  std::string elf;
+  std::string work_dir;  // for the sockets
+  std::vector<uint8_t> sensor_bytes;
+  std::vector<uint8_t> host_bytes;  // sent to the host-link UART once connected
+  int timeout_s = 60;
+};
+
+struct QemuResult {
+  bool started = false;
+  int exit_status = -1;  // QEMU's exit status (the image's semihosting exit code)
+  bool timed_out = false;
+  std::vector<uint8_t> host_output;
+  double wall_s = 0;
+  std::string error;
+};
+
+QemuResult run_qemu(const QemuRun& run);
+
+}  // namespace suitkf::firmware_test
