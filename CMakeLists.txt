@@ -13,6 +13,14 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SUITKF_HOST_TOOLS "Build the host tools (suitkf CLI)" ON)
 option(SUITKF_TESTS "Build the tests" ON)
+# A second tree for the in-process tests under AddressSanitizer and UndefinedBehaviorSanitizer
+# (ctest label sanitize; scripts/test builds it as build/sanitize).
+option(SUITKF_SANITIZE "Build with ASan and UBSan; register only the in-process tests" OFF)
+if(SUITKF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   option(SUITKF_LINUX_DRIVERS "Build the Linux transports (libusb, hidapi, libserialport, SocketCAN)" ON)
 endif()
@@ -35,4 +43,7 @@ endif()
 if(SUITKF_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SUITKF_LINUX_DRIVERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/boards/linux/CMakeLists.txt)
+  add_subdirectory(boards/linux)
 endif()

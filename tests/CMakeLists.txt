@@ -1,12 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+if(SUITKF_SANITIZE)
+  # The sanitizer tree runs the GoogleTest suites only, every one labelled sanitize. The tests
+  # that drive other programs (QEMU images, the kernel guest, the browser, the fuzzers, the MCU
+  # builds) are add_test() calls: they run in the host tree, so here add_test does nothing.
+  function(add_test)
+  endfunction()
+  function(set_tests_properties)
+  endfunction()
+endif()
+
 # suitkf_add_test(NAME SOURCES a.cpp b.cpp LIBS x y LABELS unit)
 function(suitkf_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SUITKF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  if(SUITKF_SANITIZE)
+    set(T_LABELS sanitize)
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -28,4 +41,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/firmware/CMakeLists.txt)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/CMakeLists.txt)
   add_subdirectory(browser)
+endif()
+if(SUITKF_LINUX_DRIVERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hil/CMakeLists.txt)
+  add_subdirectory(hil)
 endif()

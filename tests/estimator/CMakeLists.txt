@@ -11,6 +11,7 @@ if(SUITKF_HOST_TOOLS)
   suitkf_add_test(skeleton_filter_test SOURCES skeleton_filter_test.cpp
                   LIBS suitkf::edit suitkf::metrics LABELS unit)
   suitkf_add_test(allocation_test SOURCES allocation_test.cpp LIBS suitkf::io LABELS unit)
+  suitkf_add_test(filter_faults_test SOURCES filter_faults_test.cpp LIBS suitkf::edit LABELS unit)
 endif()
 
 # The estimator built freestanding for bare-metal Cortex-M: float on the M4F, fixed point on the
