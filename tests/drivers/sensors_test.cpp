@@ -554,3 +554,40 @@ TEST(XsensCan, RejectionsAndAssembler) {
 }  // namespace
 }  // namespace sensors
 }  // namespace suitkf
+
+namespace suitkf::sensors {
+namespace {
+
+// A bus of several sensors: only the accepted bus ids pass, and each sample names its sender.
+TEST(Xbus, ABusIdRangeAcceptsItsSensorsAndReportsWhichOneSent) {
+  OrientationSample s;
+  s.q_wxyz[0] = 1.0f;
+  uint8_t bytes[3 * 64];
+  size_t n = 0;
+  for (uint8_t bid : {uint8_t{3}, uint8_t{0xFF}, uint8_t{7}}) {
+    const xbus::EncodeResult e = xbus::encode_mtdata2(s, bytes + n, sizeof(bytes) - n, false, bid);
+    ASSERT_EQ(e.status, DecodeStatus::kOk);
+    n += e.size;
+  }
+  xbus::Decoder<> bus(xbus::BusIdRange{1, 63});
+  ASSERT_EQ(bus.write(bytes, n), n);
+  OrientationSample out;
+  ASSERT_EQ(bus.poll(&out), DecodeStatus::kOk);
+  EXPECT_EQ(out.sensor_id, 3);
+  DecodeStatus st;
+  while ((st = bus.poll(&out)) == DecodeStatus::kBadHeader) {
+  }
+  ASSERT_EQ(st, DecodeStatus::kOk);  // the master's message is skipped byte by byte
+  EXPECT_EQ(out.sensor_id, 7);
+  EXPECT_GE(bus.counters().bad_header, 1u);
+
+  xbus::Decoder<> lone;  // the default: one sensor talking as the master
+  lone.write(bytes, n);
+  int ok = 0;
+  while ((st = lone.poll(&out)) != DecodeStatus::kNeedMore) ok += st == DecodeStatus::kOk;
+  EXPECT_EQ(ok, 1);
+  EXPECT_EQ(out.sensor_id, xbus::kBusIdMaster);
+}
+
+}  // namespace
+}  // namespace suitkf::sensors

@@ -29,24 +29,23 @@ void append(std::vector<uint8_t>* out, uint8_t bid, uint32_t time_us, float angl
   s.q_wxyz[0] = std::cos(angle / 2);
   s.q_wxyz[3] = std::sin(angle / 2);
   uint8_t buf[64];
-  const auto r = encode_mtdata2_from(bid, s, buf, sizeof buf);
+  const auto r = sensors::xbus::encode_mtdata2(s, buf, sizeof buf, false, bid);
   ASSERT_EQ(r.status, sensors::DecodeStatus::kOk);
   out->insert(out->end(), buf, buf + r.size);
 }
 
-TEST(XbusBusFramer, KeepsTheBusIdAndTheChecksumStaysValid) {
+TEST(XbusBusIds, TheDecoderKeepsTheBusIdAndTheChecksumStaysValid) {
   std::vector<uint8_t> bytes;
   append(&bytes, 9, 123400, 0.5f);
   EXPECT_EQ(bytes[1], 9);
   uint8_t sum = 0;
   for (size_t i = 1; i < bytes.size(); ++i) sum = static_cast<uint8_t>(sum + bytes[i]);
   EXPECT_EQ(sum, 0);
-  XbusBusFramer f;
-  f.write(bytes.data(), bytes.size());
-  uint8_t bid = 0;
+  sensors::xbus::Decoder<kXbusBusCapacity> d(sensors::xbus::BusIdRange{1, 63});
+  d.write(bytes.data(), bytes.size());
   sensors::OrientationSample s;
-  ASSERT_EQ(f.poll(&bid, &s), sensors::DecodeStatus::kOk);
-  EXPECT_EQ(bid, 9);
+  ASSERT_EQ(d.poll(&s), sensors::DecodeStatus::kOk);
+  EXPECT_EQ(s.sensor_id, 9);
   EXPECT_EQ(s.timestamp_us, 123400u);
   EXPECT_NEAR(s.q_wxyz[3], std::sin(0.25f), 1e-7);
 }

@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "suitkf/boards/suit_definition.hpp"
-#include "suitkf/firmware/xbus_bus_framer.hpp"
 #include "suitkf/io/gyro_alignment.hpp"
 #include "suitkf/io/suit_recording.hpp"
+#include "suitkf/sensors/xbus.hpp"
 
 namespace suitkf::firmware_test {
 
@@ -52,7 +52,7 @@ bool make_suit_stream(const std::string& csv_path, const SuitStreamOptions& opti
       o.timestamp_us = static_cast<uint32_t>(std::lround(rec.time_s[r] * 1e4)) * 100u;
       uint8_t buf[64];
       const auto e =
-          firmware::encode_mtdata2_from(static_cast<uint8_t>(bid[s]), o, buf, sizeof buf);
+          sensors::xbus::encode_mtdata2(o, buf, sizeof buf, false, static_cast<uint8_t>(bid[s]));
       if (e.status != sensors::DecodeStatus::kOk) {
         *error = "cannot encode row " + std::to_string(r);
         return false;

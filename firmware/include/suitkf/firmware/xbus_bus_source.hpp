@@ -1,11 +1,11 @@
 // A SensorSource over one UART that carries Xbus MTData2 messages from several sensors, told
-// apart by their bus identifier (xbus_bus_framer.hpp). The sensors are sampled together by the
-// bus master and stamp each sample with its SampleTimeFine (10 kHz ticks); this source maps that
-// time onto the board Clock: the first sample after the first instant defines the offset, so
-// the samples of the n-th sensor instant carry exactly the loop's n-th instant time when both run
-// at the same rate. A sample stamped half a period or more after the current instant belongs to
-// the next one: it is held back and collection ends, so a source that is ahead never smears two
-// instants into one frame.
+// apart by their bus identifier (BID 1..N, sensors::xbus::BusIdRange). The sensors are sampled
+// together by the bus master and stamp each sample with its SampleTimeFine (10 kHz ticks); this
+// source maps that time onto the board Clock: the first sample after the first instant defines the
+// offset, so the samples of the n-th sensor instant carry exactly the loop's n-th instant time when
+// both run at the same rate. A sample stamped half a period or more after the current instant
+// belongs to the next one: it is held back and collection ends, so a source that is ahead never
+// smears two instants into one frame.
 #pragma once
 
 #include <cstddef>
@@ -13,14 +13,16 @@
 
 #include "suitkf/firmware/board_control.hpp"
 #include "suitkf/firmware/suit_config.hpp"
-#include "suitkf/firmware/xbus_bus_framer.hpp"
 #include "suitkf/hal/byte_port.hpp"
 #include "suitkf/hal/clock.hpp"
 #include "suitkf/hal/sensor_source.hpp"
+#include "suitkf/sensors/xbus.hpp"
 
 namespace suitkf::firmware {
 
 inline constexpr int kMaxBusIds = 64;  // BIDs 1..63 name sensors
+// Bytes buffered from the sensor UART: an MTData2 of quaternion, rate and time is 46 bytes.
+inline constexpr size_t kXbusBusCapacity = 128;
 
 class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
  public:
@@ -53,17 +55,17 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
       ++fresh;
     }
     for (;;) {
-      if (!drain_framer(out, capacity, count, &fresh)) return hal::IoStatus::kOk;  // next instant
+      if (!drain_decoder(out, capacity, count, &fresh)) return hal::IoStatus::kOk;  // next instant
       if (fresh >= sensor_count_ || *count >= capacity) return hal::IoStatus::kOk;
       const hal::TimeUs now = clock_->now_us();
       if (now >= deadline_us) return hal::IoStatus::kOk;
       // Waits at most 1 ms (the BytePort's granularity) so that the deadline is kept to within it;
       // the loop's collection window ends well before the next instant.
       uint8_t chunk[kReadChunk];
-      const size_t room = framer_.room() < kReadChunk ? framer_.room() : kReadChunk;
+      const size_t room = decoder_.room() < kReadChunk ? decoder_.room() : kReadChunk;
       const hal::IoResult r = port_->read(chunk, room, 1);
       if (r.bytes > 0) {
-        framer_.write(chunk, r.bytes);
+        decoder_.write(chunk, r.bytes);
         bytes_ += r.bytes;
       }
       if (r.status == hal::IoStatus::kOverflow) ++overflows_;
@@ -71,9 +73,11 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
   }
 
   uint32_t lost_samples() const override {
-    return framer_.counters().bad_frames + unusable_ + overflows_;
+    const sensors::xbus::Counters& c = decoder_.counters();
+    return c.bad_header + c.bad_length + c.bad_checksum + c.unsupported + c.missing_field +
+           c.not_unit + c.non_finite + unusable_ + overflows_;
   }
-  const XbusBusCounters& bus_counters() const { return framer_.counters(); }
+  const sensors::xbus::Counters& bus_counters() const { return decoder_.counters(); }
   uint32_t bytes_received() const { return bytes_; }
 
  private:
@@ -85,13 +89,13 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
 
   // Moves decoded samples of this instant to `out`; false when one of the next instant turned up
   // (it is held back).
-  bool drain_framer(hal::SensorSample* out, size_t capacity, size_t* count, size_t* fresh) {
+  bool drain_decoder(hal::SensorSample* out, size_t capacity, size_t* count, size_t* fresh) {
     while (*count < capacity) {
-      uint8_t bid = 0;
       sensors::OrientationSample s;
-      const sensors::DecodeStatus st = framer_.poll(&bid, &s);
+      const sensors::DecodeStatus st = decoder_.poll(&s);
       if (st == sensors::DecodeStatus::kNeedMore) return true;
       if (st != sensors::DecodeStatus::kOk) continue;
+      const uint8_t bid = s.sensor_id;
       if (bid >= kMaxBusIds || segment_for_bid_[bid] == kUnmapped) {
         ++unusable_;
         continue;
@@ -136,7 +140,7 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
   hal::BytePort* port_;
   const hal::Clock* clock_;
   hal::TimeUs half_period_us_;
-  XbusBusFramer framer_;
+  sensors::xbus::Decoder<kXbusBusCapacity> decoder_{sensors::xbus::BusIdRange{1, kMaxBusIds - 1}};
   uint8_t segment_for_bid_[kMaxBusIds];
   size_t sensor_count_ = 0;
   hal::TimeUs instant_us_ = 0;

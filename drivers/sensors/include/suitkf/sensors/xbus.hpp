@@ -55,13 +55,24 @@ constexpr uint16_t kXdiFormatMask = 0x0003;  // 0 float32, 1 fixed 12.20, 2 fixe
 constexpr uint16_t kXdiCoordinateMask = 0x000C;  // 0 ENU, 4 NED, 8 NWU
 constexpr uint32_t kSampleTimeFineUs = 100;      // 10 kHz ticks
 
+// Which bus identifiers a decoder accepts: a lone sensor talks as the master (BID 0xFF); on a
+// multi-sensor bus each sensor has its own BID, 1..N, as the Xsens Xbus Master addressed the MTx
+// on its strings (boards/ feed several sensors over one UART this way, docs/firmware.md).
+struct BusIdRange {
+  uint8_t first = kBusIdMaster;
+  uint8_t last = kBusIdMaster;
+
+  constexpr bool contains(uint8_t bid) const { return bid >= first && bid <= last; }
+};
+
+// OrientationSample::sensor_id for Xbus: the message's BID.
 // OrientationSample::status for Xbus: bits 0..1 = coordinate system of the quaternion
 // ((data id & 0xC) >> 2: 0 ENU, 1 NED, 2 NWU).
 
 struct Counters {
   uint32_t samples = 0;        // MTData2 messages decoded into a sample
   uint32_t garbage_bytes = 0;  // bytes dropped while hunting for 0xFA
-  uint32_t bad_header = 0;     // 0xFA not followed by 0xFF
+  uint32_t bad_header = 0;     // 0xFA not followed by an accepted bus id
   uint32_t bad_length = 0;     // frame longer than the buffer, or malformed MTData2 items
   uint32_t bad_checksum = 0;
   uint32_t ignored_messages = 0;  // valid messages that are not MTData2
@@ -123,6 +134,9 @@ class Decoder {
  public:
   static_assert(kCapacity >= 7, "capacity must hold at least an extended header and checksum");
 
+  Decoder() = default;
+  explicit Decoder(BusIdRange ids) : ids_(ids) {}
+
   // Buffers up to room() bytes; returns how many were taken. Call poll() until kNeedMore, then
   // write the rest.
   size_t write(const uint8_t* data, size_t n) { return buf_.write(data, n); }
@@ -144,7 +158,7 @@ class Decoder {
         continue;
       }
       if (n < 2) return DecodeStatus::kNeedMore;
-      if (b[1] != kBusIdMaster) {
+      if (!ids_.contains(b[1])) {
         buf_.consume(1);
         ++counters_.bad_header;
         return DecodeStatus::kBadHeader;
@@ -178,6 +192,7 @@ class Decoder {
       }
       OrientationSample s;
       const DecodeStatus st = parse_mtdata2(b + header, len, &s);
+      s.sensor_id = b[1];
       buf_.consume(total);
       switch (st) {
         case DecodeStatus::kOk:
@@ -213,6 +228,7 @@ class Decoder {
   }
 
  private:
+  BusIdRange ids_;
   detail::ByteBuffer<kCapacity> buf_;
   Counters counters_;
 };
@@ -224,17 +240,18 @@ struct EncodeResult {
   size_t size;  // bytes written on kOk, 0 otherwise
 };
 
-// A complete Xbus message (BID 0xFF) with the given MID and payload; uses the extended length
-// form when len > 254 (or when force_extended).
+// A complete Xbus message from bus id `bid` with the given MID and payload; uses the extended
+// length form when len > 254 (or when force_extended).
 inline EncodeResult encode_message(uint8_t mid, const uint8_t* payload, size_t len, uint8_t* out,
-                                   size_t cap, bool force_extended = false) {
+                                   size_t cap, bool force_extended = false,
+                                   uint8_t bid = kBusIdMaster) {
   if (len > 0xFFFF || (payload == nullptr && len > 0)) return {DecodeStatus::kBadLength, 0};
   const bool ext = force_extended || len > 254;
   const size_t header = ext ? 6 : 4;
   const size_t total = header + len + 1;
   if (out == nullptr || cap < total) return {DecodeStatus::kBufferTooSmall, 0};
   out[0] = kPreamble;
-  out[1] = kBusIdMaster;
+  out[1] = bid;
   out[2] = mid;
   if (ext) {
     out[3] = kExtendedLength;
@@ -252,7 +269,7 @@ inline EncodeResult encode_message(uint8_t mid, const uint8_t* payload, size_t l
 // An MTData2 message: SampleTimeFine (if has_timestamp; ticks = timestamp_us / 100),
 // Quaternion (ENU, float32), RateOfTurn (if has_rate).
 inline EncodeResult encode_mtdata2(const OrientationSample& s, uint8_t* out, size_t cap,
-                                   bool force_extended = false) {
+                                   bool force_extended = false, uint8_t bid = kBusIdMaster) {
   uint8_t payload[3 + 4 + 3 + 16 + 3 + 12];
   size_t n = 0;
   if (s.has_timestamp) {
@@ -271,7 +288,7 @@ inline EncodeResult encode_mtdata2(const OrientationSample& s, uint8_t* out, siz
     for (int k = 0; k < 3; ++k) detail::store_be_float(payload + n + 3 + 4 * k, s.rate_rad_s[k]);
     n += 15;
   }
-  return encode_message(kMidMtData2, payload, n, out, cap, force_extended);
+  return encode_message(kMidMtData2, payload, n, out, cap, force_extended, bid);
 }
 
 }  // namespace xbus
