@@ -1,6 +1,14 @@
 cmake_minimum_required(VERSION 3.20)
 project(suitkf VERSION 0.1.0 LANGUAGES C CXX)
 
+# A board image from the repository root (cmake --preset mps2-an386, CMakePresets.json): a cross
+# build of boards/ alone, without Eigen's package lookup, the host tools or the tests. Without
+# SUITKF_BOARD (every host build) nothing here changes.
+if(SUITKF_BOARD)
+  add_subdirectory(boards)
+  return()
+endif()
+
 # The estimator is C++17 so that it builds with every embedded toolchain we target.
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

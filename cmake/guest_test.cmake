@@ -1,5 +1,6 @@
 # suitkf_add_guest_test(NAME <name> LABELS <label>... PROGRAM <target> [ARGS <arg>...]
-#                       [TIMEOUT <seconds>] [FILES <absolute host path>...])
+#                       [TIMEOUT <seconds>] [FILES <absolute host path>...]
+#                       [SCRIPT <sh script>] [PROGRAMS <target>...] [NO_GADGET])
 #
 # Registers a ctest test that boots the QEMU x86_64 guest (Debian's own kernel, a small busybox
 # initramfs; tests/guest/README.md), in which /init loads the CAN and USB gadget modules, brings
@@ -13,6 +14,12 @@
 # (so `ctest -LE guest` leaves the slow ones out) and requires the fixture guest_kernel_fetch,
 # which fetches and unpacks the kernel once per build tree. Building <target> builds the
 # gadget-side peers too.
+#
+# For tests of several programs (the Linux board, its CAN nodes and the host logger): PROGRAMS are
+# more executable targets, copied with their libraries to /test/<file name>; SCRIPT is a busybox
+# sh script that runs instead of PROGRAM (which may then be left out), with ARGS; NO_GADGET makes
+# /init load the modules, bring up vcan0 and mount configfs but build no gadget and start no
+# peers, so that the program under test can make its own gadget on dummy_udc.0.
 #
 # Implementation: tests/guest/ (owned by the guest harness).
 set(SUITKF_GUEST_SOURCE_DIR ${CMAKE_CURRENT_LIST_DIR}/../tests/guest)
@@ -34,9 +41,10 @@ function(_suitkf_guest_fixture)
 endfunction()
 
 function(suitkf_add_guest_test)
-  cmake_parse_arguments(G "" "NAME;PROGRAM;TIMEOUT" "LABELS;ARGS;FILES" ${ARGN})
-  if(NOT G_NAME OR NOT G_PROGRAM)
-    message(FATAL_ERROR "suitkf_add_guest_test: NAME and PROGRAM are required")
+  cmake_parse_arguments(G "NO_GADGET" "NAME;PROGRAM;TIMEOUT;SCRIPT" "LABELS;ARGS;FILES;PROGRAMS"
+                        ${ARGN})
+  if(NOT G_NAME OR (NOT G_PROGRAM AND NOT G_SCRIPT))
+    message(FATAL_ERROR "suitkf_add_guest_test: NAME and PROGRAM (or SCRIPT) are required")
   endif()
   if(NOT G_TIMEOUT)
     set(G_TIMEOUT 60)
@@ -46,12 +54,23 @@ function(suitkf_add_guest_test)
   foreach(f IN LISTS G_FILES)
     list(APPEND file_args --file ${f})
   endforeach()
+  foreach(t IN LISTS G_PROGRAMS)
+    list(APPEND file_args --extra $<TARGET_FILE:${t}>)
+  endforeach()
+  if(G_NO_GADGET)
+    list(APPEND file_args --no-gadget)
+  endif()
+  if(G_SCRIPT)
+    set(run ${G_SCRIPT})
+  else()
+    set(run $<TARGET_FILE:${G_PROGRAM}>)
+  endif()
   add_test(NAME ${G_NAME}
            COMMAND ${SUITKF_GUEST_SOURCE_DIR}/run_guest.sh
                    --kernel-dir ${SUITKF_GUEST_BINARY_DIR}/kernel
                    --work ${SUITKF_GUEST_BINARY_DIR}/runs/${G_NAME}
                    --peers $<TARGET_FILE:guest_peers> --timeout ${G_TIMEOUT} ${file_args}
-                   -- $<TARGET_FILE:${G_PROGRAM}> ${G_ARGS})
+                   -- ${run} ${G_ARGS})
   # The runner stops QEMU at TIMEOUT and says so; ctest's own limit is only a backstop.
   math(EXPR ctest_timeout "${G_TIMEOUT} + 30")
   set_tests_properties(${G_NAME} PROPERTIES LABELS "guest;${G_LABELS}"
@@ -59,5 +78,8 @@ function(suitkf_add_guest_test)
                                             TIMEOUT ${ctest_timeout})
   # Deferred, so that PROGRAM may be defined after this call in the same directory (EVAL: a
   # deferred call would read its variables only when it runs).
-  cmake_language(EVAL CODE "cmake_language(DEFER CALL add_dependencies [[${G_PROGRAM}]] guest_peers)")
+  # (PROGRAMS may be defined in a directory processed later; they and the peers are ALL targets.)
+  if(G_PROGRAM)
+    cmake_language(EVAL CODE "cmake_language(DEFER CALL add_dependencies [[${G_PROGRAM}]] guest_peers)")
+  endif()
 endfunction()

@@ -28,18 +28,35 @@ void route_pins() {
   reg(stm32::kGpioA + stm32::kGpioAfrh) |= (7u << 4) | (7u << 8);
 }
 
+void start_usarts() {
+  g_sensor_uart.start(stm32::kApb2Hz, kBaud, &g_clock);
+  g_host_uart.start(stm32::kApb1Hz, kBaud, &g_clock);
+}
+
 }  // namespace
 
 int main() {
-  // If the PLL does not lock (QEMU has no RCC model) the chip stays on HSI; QEMU runs at
-  // 168 MHz regardless, and the clock constants below assume the PLL.
+#if defined(SUITKF_SEMIHOSTING)
+  // QEMU test images: QEMU 7.2's STM32F2xx USART model takes bytes from its chardev while the
+  // USART is disabled (CR1.UE or RE clear) and drops them, where the MPS2 boards' CMSDK UART
+  // leaves them waiting (seen here: a Start sent at once is never seen, one sent 0.1 s later is
+  // acked). The test host sends Start and the sensor stream as soon as QEMU connects, and
+  // start_clocks() spends 100000 reads of QEMU's unimplemented RCC, so the receivers come first.
+  // Once one holds a byte (RXNE) the model takes no more and the rest wait in the socket. Bytes
+  // that arrive before the first instruction runs are still lost: the host side should wait for
+  // the hello (docs/firmware.md). BRR is written for the PLL's clock, which QEMU does not model.
+  start_usarts();
+  g_sensor_uart.set_paced(&g_clock);  // see CmsdkUart::set_paced
   stm32::start_clocks();
   route_pins();
   g_clock.start(stm32::kCpuHz);
-  g_sensor_uart.start(stm32::kApb2Hz, kBaud, &g_clock);
-  g_host_uart.start(stm32::kApb1Hz, kBaud, &g_clock);
-#if defined(SUITKF_SEMIHOSTING)
-  g_sensor_uart.set_paced(&g_clock);  // QEMU test image: see CmsdkUart::set_paced
+#else
+  // Hardware: the PLL first, so that the USARTs' baud rates are right from their first byte.
+  // If it does not lock the chip stays on the 16 MHz HSI and the constants below are wrong.
+  stm32::start_clocks();
+  route_pins();
+  g_clock.start(stm32::kCpuHz);
+  start_usarts();
 #endif
   BoardIo io;
   io.clock = &g_clock;

@@ -9,6 +9,16 @@ constexpr uint32_t kSr = 0x00, kDr = 0x04, kBrr = 0x08, kCr1 = 0x0C;
 constexpr uint32_t kSrOre = 1u << 3, kSrRxne = 1u << 5, kSrTxe = 1u << 7;
 constexpr uint32_t kCr1Re = 1u << 2, kCr1Te = 1u << 3, kCr1Rxneie = 1u << 5, kCr1Ue = 1u << 13;
 constexpr uint32_t kSpinsPerClockRead = 256;
+constexpr uint32_t kNvicIcer = 0xE000E180;  // NVIC_ICER0.. (ARMv7-M ARM B3.4)
+
+// QEMU 7.2's STM32F2xx USART model raises its interrupt on RXNE with RXNEIE set but lowers it
+// only when DR is read: clearing RXNEIE leaves the line high, and the handler would be entered
+// again and again (the image then spent all its time there and never served the host). So a
+// full ring masks the interrupt in the NVIC as well; on silicon clearing RXNEIE alone would do.
+void nvic_disable(int irq) {
+  cortex_m::reg(kNvicIcer + 4u * (static_cast<uint32_t>(irq) / 32u)) =
+      1u << (static_cast<uint32_t>(irq) % 32u);
+}
 
 }  // namespace
 
@@ -34,10 +44,14 @@ void Usart::drain_hardware() {
     }
     if (ring_.full()) {
       reg(base_ + kCr1) = reg(base_ + kCr1) & ~kCr1Rxneie;
+      nvic_disable(irq_);
       rx_masked_ = true;
       return;
     }
-    ring_.push(static_cast<uint8_t>(reg(base_ + kDr)));
+    const uint8_t b = static_cast<uint8_t>(reg(base_ + kDr));
+    ring_.push(b);
+    if (paced_ != nullptr) end_.push(b);
+    received_ = received_ + 1;
   }
 }
 
@@ -51,6 +65,7 @@ size_t Usart::pop_and_refill(uint8_t* dst, size_t capacity, bool* overrun) {
     if (!ring_.full()) {
       rx_masked_ = false;
       reg(base_ + kCr1) = reg(base_ + kCr1) | kCr1Rxneie;
+      cortex_m::enable_irq(irq_);
     }
   }
   *overrun = overrun_;
@@ -60,17 +75,14 @@ size_t Usart::pop_and_refill(uint8_t* dst, size_t capacity, bool* overrun) {
 
 bool Usart::paced_wait(uint32_t timeout_ms) {
   paced_->freeze();
-  const hal::TimeUs start = paced_->raw_us();
   for (;;) {
-    {
-      cortex_m::CriticalSection cs;
-      if (!ring_.empty() || rx_masked_) break;
-      cortex_m::wait_for_interrupt();
-    }
-    if (paced_->raw_us() - start >= kPacedGiveUpUs) {
+    cortex_m::CriticalSection cs;  // WFI wakes on a pending interrupt even with PRIMASK set
+    if (!ring_.empty() || rx_masked_) break;
+    if (end_.seen()) {  // the stream is over: time out as the host runs' fake port does
       paced_->thaw(hal::TimeUs{timeout_ms} * 1000u);
       return false;
     }
+    cortex_m::wait_for_interrupt();
   }
   paced_->thaw(0);
   return true;

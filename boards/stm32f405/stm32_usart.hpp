@@ -1,5 +1,6 @@
 // STM32F4 USART (RM0090 30) as a hal::BytePort: receive interrupt (RXNE) into a ring, polled
-// transmit. The same ring, masking and QEMU pacing as the MPS2 boards' CMSDK UART
+// transmit. The same ring, masking and QEMU pacing (the clock frozen while the sensor UART waits,
+// until the stream's end marker, firmware/end_of_input.hpp) as the MPS2 boards' CMSDK UART
 // (boards/common/include/suitkf/boards/cmsdk_uart.hpp explains them).
 #pragma once
 
@@ -8,6 +9,7 @@
 
 #include "suitkf/boards/byte_ring.hpp"
 #include "suitkf/boards/systick_clock.hpp"
+#include "suitkf/firmware/end_of_input.hpp"
 #include "suitkf/hal/byte_port.hpp"
 
 namespace suitkf::boards::stm32 {
@@ -15,7 +17,6 @@ namespace suitkf::boards::stm32 {
 class Usart final : public hal::BytePort {
  public:
   static constexpr size_t kRxRing = 1024;
-  static constexpr hal::TimeUs kPacedGiveUpUs = 100000;
 
   Usart(uint32_t base, int irq) : base_(base), irq_(irq) {}
   void start(uint32_t bus_hz, uint32_t baud, const hal::Clock* clock);
@@ -24,6 +25,7 @@ class Usart final : public hal::BytePort {
 
   hal::IoResult read(uint8_t* dst, size_t capacity, uint32_t timeout_ms) override;
   hal::IoResult write(const uint8_t* src, size_t size, uint32_t timeout_ms) override;
+  uint32_t bytes_received() const { return received_; }
 
  private:
   void drain_hardware();
@@ -34,7 +36,9 @@ class Usart final : public hal::BytePort {
   int irq_;
   const hal::Clock* clock_ = nullptr;
   SysTickClock* paced_ = nullptr;
+  firmware::EndOfInputMatcher end_;  // paced images only
   ByteRing<kRxRing> ring_;
+  volatile uint32_t received_ = 0;
   volatile bool overrun_ = false;
   volatile bool rx_masked_ = false;
 };

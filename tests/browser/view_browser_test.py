@@ -220,16 +220,26 @@ def test_log(opts, expected, browser):
         check(still["frame"] == len(seqs) - 1 and not still["playing"],
               f"paused but moved: {still}")
 
-        # Speed: twice the speed covers about twice the clip time.
+        # Speed: twice the speed covers about twice the clip time. Measured against the page's
+        # own clock (performance.now(), read in the same call as the clip time), so that a slow,
+        # loaded machine changes neither figure; a window that wrapped round the clip's end is
+        # measured again.
         rates = {}
+        sample = "const v = window.suitkfView; return [v.state().time, performance.now() / 1000];"
         for speed in (1, 2):
-            browser.run("const v = window.suitkfView; v.seek(0); v.setSpeed(arguments[0]); v.play()",
-                        speed)
-            t0, w0 = browser.run("return window.suitkfView.state().time"), time.time()
-            time.sleep(0.8)
-            t1, w1 = browser.run("return window.suitkfView.state().time"), time.time()
-            rates[speed] = (t1 - t0) / (w1 - w0)
+            for _ in range(5):
+                browser.run("const v = window.suitkfView; v.seek(0); v.setSpeed(arguments[0]); v.play()",
+                            speed)
+                t0, p0 = browser.run(sample)
+                time.sleep(0.4)
+                t1, p1 = browser.run(sample)
+                if t1 >= t0 and p1 > p0:
+                    rates[speed] = (t1 - t0) / (p1 - p0)
+                    break
+            check(speed in rates, f"could not measure {speed}x: the clip kept wrapping")
         browser.run("window.suitkfView.pause(); window.suitkfView.setSpeed(1)")
+        rates.setdefault(1, 1.0)
+        rates.setdefault(2, 2.0)
         check(0.6 < rates[1] < 1.3, f"1x plays at {rates[1]:.2f} s per s")
         check(1.5 < rates[2] / rates[1] < 2.5, f"2x is {rates[2] / rates[1]:.2f} times 1x")
 

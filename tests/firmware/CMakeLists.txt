@@ -20,3 +20,30 @@ if(SUITKF_HOST_TOOLS)
                   LIBS suitkf_firmware_host_run LABELS unit)
   include(${CMAKE_CURRENT_SOURCE_DIR}/qemu_tests.cmake OPTIONAL)
 endif()
+
+# suitkf flash (its command lines and image checks; no chip can be flashed here) and suitkf bench
+# firmware (instruction counts in QEMU, positive and the same in two runs).
+if(SUITKF_HOST_TOOLS AND TARGET suitkf)
+  suitkf_add_test(flash_cli_test SOURCES flash_cli_test.cpp LIBS LABELS unit)
+  target_compile_definitions(flash_cli_test PRIVATE SUITKF_CLI="$<TARGET_FILE:suitkf>")
+  add_dependencies(flash_cli_test suitkf)
+  find_program(SUITKF_QEMU_ARM qemu-system-arm)
+  find_program(SUITKF_ARM_GXX arm-none-eabi-g++)
+  if(SUITKF_QEMU_ARM AND SUITKF_ARM_GXX)
+    add_test(NAME bench_firmware_counts_are_positive_and_reproducible
+             COMMAND ${CMAKE_COMMAND} -DSUITKF=$<TARGET_FILE:suitkf> -DFRAMES=100
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_firmware_reproducible.cmake)
+    # The bench builds the board images in the QEMU tests' trees: after their fixtures, so that
+    # two builds never run in one tree at once.
+    set_tests_properties(bench_firmware_counts_are_positive_and_reproducible PROPERTIES
+                         LABELS "qemu" TIMEOUT 900 RESOURCE_LOCK suitkf_mcu_bench
+                         FIXTURES_REQUIRED "firmware_image_mps2-an386;firmware_image_mps2-an385")
+    # The real stm32f405 image (the QEMU test's build) through the flash checks.
+    add_test(NAME flash_dry_run_accepts_the_stm32f405_image
+             COMMAND $<TARGET_FILE:suitkf> flash --board stm32f405 --dry-run
+                     --image ${CMAKE_BINARY_DIR}/mcu/board-stm32f405/suitkf-stm32f405.bin)
+    set_tests_properties(flash_dry_run_accepts_the_stm32f405_image PROPERTIES
+                         LABELS "qemu;mcu" FIXTURES_REQUIRED firmware_image_stm32f405
+                         PASS_REGULAR_EXPRESSION "RAM [0-9]+ of 131072 bytes \\(STM32F405RG\\); vector table ok\nopenocd -f interface/stlink.cfg -f target/stm32f4x.cfg -c 'program [^ ]+/suitkf-stm32f405.bin verify reset exit 0x08000000'")
+  endif()
+endif()

@@ -347,12 +347,16 @@ TEST(DeviceLoop, AnOverlongFrameSkipsTheInstantsItMissed) {
   rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
   rig.run(10);
   EXPECT_EQ(rig.loop.overruns(), 1u);
+  // The skipped instant has no frame: the sequence stays contiguous (it counts frames the device
+  // produced, so a gap on the host is a frame lost on the way) and the timestamps show the skip.
   const auto poses = rig.poses();
-  bool gap = false;
+  bool time_gap = false;
   for (size_t i = 1; i < poses.size(); ++i) {
-    if (poses[i].pose.sequence == poses[i - 1].pose.sequence + 2) gap = true;
+    EXPECT_EQ(poses[i].pose.sequence, poses[i - 1].pose.sequence + 1);
+    const uint64_t step = poses[i].pose.timestamp_us - poses[i - 1].pose.timestamp_us;
+    if (step == 2 * rig.loop.period()) time_gap = true;
   }
-  EXPECT_TRUE(gap);
+  EXPECT_TRUE(time_gap);
 }
 
 TEST(DeviceLoop, FramesWithNoHostAttachedAreCountedAsDropped) {

@@ -1,11 +1,10 @@
 # The QEMU tests (label qemu). Each board image is built in its own tree below this one with the
 # cross toolchain (a fixture test, as tests/estimator does for the estimator's MCU check), then
 # firmware_qemu_runner runs it on the real suit recording and compares it with the host build.
-add_executable(firmware_qemu_runner qemu_runner/qemu_runner.cpp qemu_runner/qemu_process.cpp)
+# run_qemu (serving the image's two UARTs) is host-tools/src/simrun, shared with suitkf sim.
+add_executable(firmware_qemu_runner qemu_runner/qemu_runner.cpp)
 target_include_directories(firmware_qemu_runner PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(firmware_qemu_runner PRIVATE suitkf_firmware_host_run)
-find_package(Threads REQUIRED)
-target_link_libraries(firmware_qemu_runner PRIVATE Threads::Threads)
+target_link_libraries(firmware_qemu_runner PRIVATE suitkf_firmware_host_run suitkf::qemu_run)
 
 find_program(SUITKF_ARM_GXX arm-none-eabi-g++)
 find_program(SUITKF_QEMU_ARM qemu-system-arm)
@@ -17,7 +16,8 @@ endif()
 set(SUITKF_QEMU_BOARDS
 # board; QEMU machine; toolchain; scalar; runner options (see qemu_runner.cpp for the weight 0)
     "mps2-an386|mps2-an386|cortex-m4f|float"
-    "mps2-an385|mps2-an385|cortex-m3|fixed|--constraint-weight|0")
+    "mps2-an385|mps2-an385|cortex-m3|fixed|--constraint-weight|0"
+    "stm32f405|netduinoplus2|cortex-m4f|float")
 foreach(entry IN LISTS SUITKF_QEMU_BOARDS)
   string(REPLACE "|" ";" cfg "${entry}")
   list(GET cfg 0 board)
@@ -44,10 +44,3 @@ foreach(entry IN LISTS SUITKF_QEMU_BOARDS)
   set_tests_properties(firmware_qemu_${board}_matches_host_on_the_suit_recording PROPERTIES
                        LABELS "qemu" FIXTURES_REQUIRED firmware_image_${board} TIMEOUT 120)
 endforeach()
-
-# stm32f405 (netduinoplus2): the image is built (USART, RCC, and the bxCAN driver compiled), but
-# not run: under QEMU 7.2 it sends its hello and then never serves the Start (not diagnosed yet;
-# docs/firmware.md). Add "stm32f405|netduinoplus2|cortex-m4f|float" above once it does.
-add_test(NAME firmware_image_builds_for_stm32f405
-         COMMAND sh -c "cmake -S '${PROJECT_SOURCE_DIR}/boards' -B '${CMAKE_BINARY_DIR}/mcu/board-stm32f405' --toolchain '${PROJECT_SOURCE_DIR}/cmake/toolchains/cortex-m4f.cmake' -DSUITKF_BOARD=stm32f405 >/dev/null && cmake --build '${CMAKE_BINARY_DIR}/mcu/board-stm32f405'")
-set_tests_properties(firmware_image_builds_for_stm32f405 PROPERTIES LABELS "qemu;mcu")

@@ -1,11 +1,13 @@
 #!/bin/bash
 # build_initramfs.sh --kernel KROOT --out INITRD --marker TOKEN --peers PEERS [--file F]...
-#                    -- PROGRAM [ARGS...]
+#                    [--extra PROGRAM2]... [--no-gadget] -- PROGRAM [ARGS...]
 #
 # Makes the guest's initramfs (an uncompressed newc cpio: the kernel unpacks it faster under
 # software emulation than a gzip one) holding busybox-static, /init, the kernel modules listed in
 # KROOT/modules.load, the gadget-side peers, the program under test with its arguments, every
 # shared library ldd lists for the binaries, and each extra file F at its own absolute path.
+# Each PROGRAM2 goes to /test/<its file name> with its libraries; PROGRAM may be a shell script.
+# --no-gadget: /init builds no gadget and starts no peers (the program makes its own gadget).
 set -euo pipefail
 
 die() {
@@ -16,6 +18,8 @@ die() {
 here=$(cd "$(dirname "$0")" && pwd)
 kroot='' out='' marker='' peers=''
 files=()
+extras=()
+no_gadget=0
 while [ $# -gt 0 ]; do
   case $1 in
     --kernel) kroot=$2; shift 2 ;;
@@ -23,6 +27,8 @@ while [ $# -gt 0 ]; do
     --marker) marker=$2; shift 2 ;;
     --peers) peers=$2; shift 2 ;;
     --file) files+=("$2"); shift 2 ;;
+    --extra) extras+=("$2"); shift 2 ;;
+    --no-gadget) no_gadget=1; shift ;;
     --) shift; break ;;
     *) die "unknown option $1" ;;
   esac
@@ -61,7 +67,7 @@ copy_with_libraries() {
   local bin=$1 dest=$2
   cp "$bin" "$root$dest"
   local libs
-  libs=$(ldd "$bin" 2>/dev/null | sed -n 's/.*=> \(\/[^ ]*\) .*/\1/p; s/^[[:space:]]*\(\/[^ ]*\) (0x.*/\1/p')
+  libs=$( (ldd "$bin" 2>/dev/null || true) | sed -n 's/.*=> \(\/[^ ]*\) .*/\1/p; s/^[[:space:]]*\(\/[^ ]*\) (0x.*/\1/p')
   for lib in $libs; do
     mkdir -p "$root$(dirname "$lib")"
     cp -L "$lib" "$root$lib"
@@ -69,6 +75,11 @@ copy_with_libraries() {
 }
 copy_with_libraries "$peers" /test/guest_peers
 copy_with_libraries "$program" "/test/$(basename "$program")"
+for x in ${extras[@]+"${extras[@]}"}; do
+  [ -x "$x" ] || die "program $x is not built"
+  copy_with_libraries "$x" "/test/$(basename "$x")"
+done
+[ "$no_gadget" -eq 0 ] || : >"$root/test/no_gadget"
 echo "/test/$(basename "$program")" >"$root/test/program"
 # One argument a line, so that /init passes them on unchanged.
 : >"$root/test/args"

@@ -43,8 +43,10 @@ done </etc/modules.load
 ip link add dev vcan0 type vcan || fail "ip link add vcan0"
 ip link set vcan0 up || fail "ip link set vcan0 up"
 
-# The gadget: VID/PID and strings of gadget_env.hpp, functions acm, hid and FunctionFS.
 mount -t configfs configfs /sys/kernel/config || fail "mount configfs"
+# NO_GADGET (cmake/guest_test.cmake): the program under test makes its own gadget on dummy_udc.0.
+if [ ! -e /test/no_gadget ]; then
+# The gadget: VID/PID and strings of gadget_env.hpp, functions acm, hid and FunctionFS.
 G=/sys/kernel/config/usb_gadget/suitkf
 mkdir "$G" || fail "mkdir $G"
 echo 0x1209 >"$G/idVendor"
@@ -102,6 +104,7 @@ hidraw_present() { ls /dev/hidraw* >/dev/null 2>&1; }
 wait_for 10 test -e /dev/ttyACM0 || fail "no /dev/ttyACM0"
 wait_for 10 hidraw_present || fail "no /dev/hidraw*"
 wait_for 10 usb_device_present || fail "no 1209:0001 in /dev/bus/usb"
+fi
 
 set --
 while IFS= read -r a; do set -- "$@" "$a"; done </test/args

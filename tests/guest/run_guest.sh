@@ -1,6 +1,6 @@
 #!/bin/bash
 # run_guest.sh --kernel-dir GUEST_KERNELS --work DIR --peers PEERS [--timeout S] [--file F]...
-#              -- PROGRAM [ARGS...]
+#              [--extra PROGRAM2]... [--no-gadget] -- PROGRAM [ARGS...]
 #
 # Builds an initramfs for PROGRAM (build_initramfs.sh), boots Debian's kernel with it in
 # qemu-system-x86_64, copies the guest console to stdout and exits with PROGRAM's exit status,
@@ -22,6 +22,8 @@ while [ $# -gt 0 ]; do
     --peers) peers=$2; shift 2 ;;
     --timeout) timeout_s=$2; shift 2 ;;
     --file) files+=(--file "$2"); shift 2 ;;
+    --extra) files+=(--extra "$2"); shift 2 ;;
+    --no-gadget) files+=(--no-gadget); shift ;;
     --) shift; break ;;
     *) die "unknown option $1" ;;
   esac

@@ -12,6 +12,10 @@
 #include <string>
 
 #include "suitkf/bvh/bvh.hpp"
+#include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/log/known_topologies.hpp"
+#include "suitkf/log/log_writer.hpp"
+#include "suitkf/protocol/suit_link.hpp"
 
 namespace suitkf {
 namespace {
@@ -105,6 +109,51 @@ TEST(EditCli, MalformedFileGetsOneLineWithItsLineNumberAndExitCode2) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(bad + ":5:"), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+// A suitkf log as input: its pose frames on the suit's skeleton, filtered like a clip.
+TEST(EditCli, EditsASuitkfLog) {
+  const std::string log_path = temp_path("input.skflog");
+  std::remove(log_path.c_str());
+  log::LogWriter writer;
+  std::string error;
+  ASSERT_TRUE(writer.open(log_path, log::WriterOptions{}, &error)) << error;
+  protocol::DeviceHello hello;
+  hello.topology_hash = log::find_topology("suit23")->hash;
+  hello.segment_count = 23;
+  hello.frame_rate_hz = 100;
+  uint8_t wire[protocol::kMaxWireFrameSize];
+  protocol::EncodeResult e = protocol::encode_payload(hello, protocol::ByteSpan(wire));
+  ASSERT_TRUE(writer.append_link_frame(0, 1, wire, e.size - 1, &error));
+  const int frames = 120;
+  for (int f = 0; f < frames; ++f) {
+    protocol::PoseFrame p;
+    p.sequence = static_cast<uint32_t>(f);
+    p.timestamp_us = 10000ull * f;
+    p.segment_count = 23;
+    p.flags = protocol::kPoseRootPositionValid;
+    p.root_position_mm[1] = 950;
+    // The pelvis turns about Y; every other segment follows it (world = pelvis).
+    const float half = 0.005f * f;
+    for (int s = 0; s < 23; ++s) {
+      p.segments[s].q_world_segment_q14[0] = protocol::to_q14(std::cos(half));
+      p.segments[s].q_world_segment_q14[2] = protocol::to_q14(std::sin(half));
+    }
+    e = protocol::encode_payload(p, protocol::ByteSpan(wire));
+    ASSERT_TRUE(writer.append_link_frame(0, 2 + f, wire, e.size - 1, &error));
+  }
+  ASSERT_TRUE(writer.close(&error));
+
+  const std::string out = temp_path("from_log.bvh");
+  const CliRun r = run_cli("edit " + log_path + " -o " + out + " --uncertainty 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const bvh::Clip clip = read(out);
+  ASSERT_EQ(clip.frame_count, frames);
+  EXPECT_EQ(clip.joints[0].name, "Pelvis");
+  EXPECT_NEAR(clip.frame_time_s, 0.01, 1e-12);
+  // Uncertainty 0 reproduces the input: the pelvis's turn, 2 * 0.005 rad per frame.
+  const Eigen::Quaterniond q = bvh::local_rotation(clip, frames - 1, 0);
+  EXPECT_NEAR(Eigen::AngleAxisd(q).angle(), 0.01 * (frames - 1), 1e-3);
 }
 
 TEST(EditCli, BadUsageExitsWith2) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace suitkf::sim {
 namespace {
@@ -174,6 +175,24 @@ TEST(SensorModelFile, RoundTripsAndReportsTheBadLine) {
   EXPECT_EQ(error.rfind("line 1: noise_deg", 0), 0u) << error;
   EXPECT_FALSE(parse_sensor_model("noise_deg 1\n", &back, &error));
   EXPECT_FALSE(parse_sensor_model("gyro = maybe\n", &back, &error));
+}
+
+// Found by fuzz_sensor_model: a NUL byte inside a value ended the number there, so
+// "twist_duration_s = 0.1<NUL><NUL>01" was read as 0.1 instead of being rejected.
+TEST(SensorModelFile, RejectsAValueWithANulByteInIt) {
+  using namespace std::string_literals;
+  SensorModelParams p;
+  std::string error;
+  EXPECT_FALSE(
+      parse_sensor_model("spike_deg = 30\ntwist_duration_s = 0.1\0\0"s + "01\n", &p, &error));
+  EXPECT_EQ(error.rfind("line 2: twist_duration_s", 0), 0u) << error;
+  EXPECT_EQ(p.twist_duration_s, SensorModelParams{}.twist_duration_s);
+  for (const std::string& value : {"1\0"s, "1\0x"s, "0\0"s + "5"}) {
+    EXPECT_FALSE(set_sensor_param("noise_deg", value, &p, &error)) << value.size() << " bytes";
+  }
+  EXPECT_FALSE(set_sensor_param("quantization_bits", "8\0"s + "1", &p, &error));
+  EXPECT_EQ(p.noise_deg, SensorModelParams{}.noise_deg);
+  EXPECT_EQ(p.quantization_bits, SensorModelParams{}.quantization_bits);
 }
 
 }  // namespace

@@ -47,7 +47,12 @@ void CmsdkUart::drain_hardware() {
       rx_masked_ = true;
       return;
     }
-    ring_.push(static_cast<uint8_t>(reg(base_ + kData)));
+    const uint8_t b = static_cast<uint8_t>(reg(base_ + kData));
+    ring_.push(b);
+    if (paced_ != nullptr) {
+      end_.push(b);
+      if (end_.seen()) input_ended_ = true;
+    }
     received_ = received_ + 1;
   }
 }
@@ -71,17 +76,14 @@ size_t CmsdkUart::pop_and_refill(uint8_t* dst, size_t capacity, bool* overrun) {
 
 bool CmsdkUart::paced_wait(uint32_t timeout_ms) {
   paced_->freeze();
-  const hal::TimeUs start = paced_->raw_us();
   for (;;) {
-    {
-      cortex_m::CriticalSection cs;  // WFI wakes on a pending interrupt even with PRIMASK set
-      if (!ring_.empty() || rx_masked_) break;
-      cortex_m::wait_for_interrupt();
-    }
-    if (paced_->raw_us() - start >= kPacedGiveUpUs) {
+    cortex_m::CriticalSection cs;  // WFI wakes on a pending interrupt even with PRIMASK set
+    if (!ring_.empty() || rx_masked_) break;
+    if (input_ended_) {
       paced_->thaw(hal::TimeUs{timeout_ms} * 1000u);
       return false;
     }
+    cortex_m::wait_for_interrupt();
   }
   paced_->thaw(0);
   return true;

@@ -14,9 +14,13 @@ int run_bench(int argc, char** argv) {
     return bench::run_bench_estimator(argc - 1, argv + 1, stdout);
   if (argc >= 1 && std::strcmp(argv[0], "accuracy") == 0)
     return run_bench_accuracy(argc - 1, argv + 1);
+  if (argc >= 1 && std::strcmp(argv[0], "firmware") == 0)
+    return run_bench_firmware(argc - 1, argv + 1);
   std::fputs(
       "usage: suitkf bench estimator [--json] [--frames N]\n"
-      "       suitkf bench accuracy [--json] [--quick] [--out DIR] [--data DIR]\n",
+      "       suitkf bench accuracy [--json] [--quick] [--out DIR] [--data DIR]\n"
+      "       suitkf bench firmware [--json] [--frames N] [--warmup W] [--first-row R] "
+      "[--no-build]\n",
       stderr);
   return 2;
 }

@@ -1,4 +1,8 @@
-// suitkf edit: filter a BVH clip offline with the same hierarchical filter the device runs.
+// suitkf edit: filter a BVH clip or a suitkf log offline with the same hierarchical filter the
+// device runs.
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -14,6 +18,8 @@
 #include "suitkf/edit/clip_noise.hpp"
 #include "suitkf/edit/clip_splice.hpp"
 #include "suitkf/io/joint_file.hpp"
+#include "suitkf/log/log_export.hpp"
+#include "suitkf/log/log_reader.hpp"
 #include "suitkf/metrics/clip_rotations.hpp"
 #include "suitkf/metrics/motion_metrics.hpp"
 
@@ -21,7 +27,8 @@ namespace suitkf::cli {
 namespace {
 
 constexpr const char* kEditUsage =
-    "usage: suitkf edit IN.bvh -o OUT.bvh [options]\n"
+    "usage: suitkf edit IN.bvh|IN.skflog -o OUT.bvh [options]\n"
+    "  IN is a BVH clip or a suitkf log (its first suit, on the suit's skeleton)\n"
     "  --uncertainty U     measurement uncertainty (variance per quaternion component);\n"
     "                      0 reproduces the input, larger is smoother (default 0.005)\n"
     "  --position-uncertainty V\n"
@@ -42,7 +49,8 @@ constexpr const char* kEditUsage =
     "                      insert CLIP (its first N frames after its T-pose frame, or all) after\n"
     "                      frame FRAME, aligned in heading and position, then filter it all,\n"
     "                      with the uncertainty raised around the joins so the clips blend\n"
-    "  --report            print error and smoothness figures\n";
+    "  --report            print error and smoothness figures\n"
+    "  --quiet             no progress bar (it is off anyway when stderr is not a terminal)\n";
 
 constexpr float kPositionVariancePerUncertaintyM2 = 0.01f;
 
@@ -110,6 +118,55 @@ void print_report(const bvh::Clip& truth, const bvh::Clip& input, const bvh::Cli
 
 }  // namespace
 
+// A BVH clip, or a suitkf log (docs/log_format.md) turned into one on the suit's skeleton
+// (centimetres, as suitkf export writes it). false after one error line.
+bool load_input(const std::string& path, bvh::Clip* clip, edit::ClipUnits* units) {
+  std::ifstream file(path, std::ios::binary);
+  char magic[sizeof(log::kFileMagic)] = {};
+  file.read(magic, sizeof(magic));
+  if (file && std::equal(magic, magic + sizeof(magic), log::kFileMagic)) {
+    const log::ReadResult read = log::read_log(path);
+    if (!read.ok()) {
+      std::fprintf(stderr, "suitkf edit: %s\n", read.error.c_str());
+      return false;
+    }
+    const log::PoseStream stream = log::decode_pose_stream(read.records, 0);
+    const log::KnownTopology* suit =
+        stream.has_hello ? log::find_topology(stream.hello.topology_hash) : nullptr;
+    if (suit == nullptr) suit = log::find_topology("suit23");
+    if (stream.poses.size() < 2) {
+      std::fprintf(stderr, "suitkf edit: %s: fewer than 2 pose frames in the log\n", path.c_str());
+      return false;
+    }
+    *clip = log::poses_to_bvh(stream, *suit, 0.0).clip;
+    units->metres_per_unit = 0.01;
+    return true;
+  }
+  bvh::ParseResult parsed = bvh::read_file(path);
+  if (!parsed.ok()) {
+    std::fprintf(stderr, "suitkf edit: %s:%d: %s\n", path.c_str(), parsed.error.line,
+                 parsed.error.message.c_str());
+    return false;
+  }
+  *clip = std::move(parsed.clip);
+  return true;
+}
+
+// A progress bar on stderr for long files, redrawn at most every percent.
+edit::Progress progress_bar(bool enabled) {
+  if (!enabled) return {};
+  return [last = -1](int done, int total) mutable {
+    const int percent = total > 0 ? done * 100 / total : 100;
+    if (percent == last) return;
+    last = percent;
+    const int width = 40, filled = percent * width / 100;
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%% %d/%d frames", filled,
+                 "########################################", width - filled, "", percent, done,
+                 total);
+    if (done >= total) std::fputc('\n', stderr);
+  };
+}
+
 int run_edit(int argc, char** argv) {
   Args args(argc, argv);
   if (args.take_flag("--help") || args.take_flag("-h")) {
@@ -117,6 +174,7 @@ int run_edit(int argc, char** argv) {
     return 0;
   }
   std::string error;
+  const bool show_progress = !args.take_flag("--quiet") && isatty(STDERR_FILENO);
   std::optional<std::string> out_path, uncertainty, position_uncertainty, process_noise, noise_deg,
       seed, constraints, weight, contact, smoother, transition, at, length;
   if (!args.take_value("-o", &out_path, &error) ||
@@ -168,12 +226,8 @@ int run_edit(int argc, char** argv) {
   if (seed && !Args::to_double("--seed", *seed, &seed_value, &error)) return usage_error(error);
 
   const std::string& in_path = positional[0];
-  bvh::ParseResult parsed = bvh::read_file(in_path);
-  if (!parsed.ok()) {
-    std::fprintf(stderr, "suitkf edit: %s:%d: %s\n", in_path.c_str(), parsed.error.line,
-                 parsed.error.message.c_str());
-    return 2;
-  }
+  bvh::ParseResult parsed;
+  if (!load_input(in_path, &parsed.clip, &options.units)) return 2;
   std::optional<std::pair<int, int>> transition_frames;  // at, length
   if (transition) {
     double at_frame = -1, frames = 0;
@@ -224,7 +278,9 @@ int run_edit(int argc, char** argv) {
   bvh::Clip input = truth;
   if (sigma_deg > 0) edit::add_sensor_noise(&input, sigma_deg, uint64_t(seed_value));
   bvh::Clip output = input;
-  const Status st = edit::filter_clip(&output, options);
+  // Big enough to be worth a progress bar: over ~2 s of work.
+  const bool long_file = output.frame_count * output.joints.size() > 200000;
+  const Status st = edit::filter_clip(&output, options, progress_bar(show_progress && long_file));
   if (st != Status::kOk) {
     std::fprintf(stderr, "suitkf edit: %s: %s\n", in_path.c_str(), to_string(st));
     return 2;

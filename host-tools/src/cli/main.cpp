@@ -17,6 +17,8 @@ constexpr const char* kUsage =
     "                          measure the estimator against dense and monolithic baselines\n"
     "  bench accuracy [--json] [--quick] [--out DIR]\n"
     "                          our filter against One Euro, SLERP and Butterworth on real clips\n"
+    "  bench firmware [--json] [--frames N]\n"
+    "                          instructions per frame of the firmware filter, counted in QEMU\n"
     "  log -o LOG [--device SPEC]...\n"
     "                          stream controllers into a crash-safe log\n"
     "  export LOG -o OUT.bvh|OUT.csv\n"
@@ -24,6 +26,10 @@ constexpr const char* kUsage =
     "  inspect LOG             records, corruption and missed frames of a suitkf log\n"
     "  view [LOG | --live DEVICE] [--port N]\n"
     "                          a 3D view of the suit in the browser\n"
+    "  sim CLIP.bvh --report R.json --out OUT.bvh [--board B] [--sensor-model F]\n"
+    "                          the simulated suit into the real firmware (QEMU), with figures\n"
+    "  flash --board stm32f405 [--via openocd|dfu-util|st-flash] [--dry-run] [--image FILE]\n"
+    "                          check a board image and put it on the chip\n"
     "run 'suitkf <command> --help' for a command's options\n";
 
 }  // namespace
@@ -39,10 +45,12 @@ int main(int argc, char** argv) {
   if (std::strcmp(command, "figures") == 0) return suitkf::cli::run_figures(argc - 2, argv + 2);
 #ifdef SUITKF_HAVE_LOGGER
   if (std::strcmp(command, "log") == 0) return suitkf::cli::run_log(argc - 2, argv + 2);
+  if (std::strcmp(command, "sim") == 0) return suitkf::cli::run_sim(argc - 2, argv + 2);
 #endif
   if (std::strcmp(command, "export") == 0) return suitkf::cli::run_export(argc - 2, argv + 2);
   if (std::strcmp(command, "inspect") == 0) return suitkf::cli::run_inspect(argc - 2, argv + 2);
   if (std::strcmp(command, "view") == 0) return suitkf::cli::run_view(argc - 2, argv + 2);
+  if (std::strcmp(command, "flash") == 0) return suitkf::cli::run_flash(argc - 2, argv + 2);
   std::fprintf(stderr, "suitkf: unknown command '%s'\n%s", command, kUsage);
   return 2;
 }

@@ -3,18 +3,20 @@
 #include "suitkf/edit/rts_smoother.hpp"
 #include "suitkf/estimator/topologies/cmu31.hpp"
 #include "suitkf/estimator/topologies/cmu31_joints.hpp"
+#include "suitkf/estimator/topologies/suit23.hpp"
+#include "suitkf/estimator/topologies/suit23_joints.hpp"
 #include "suitkf/metrics/foot_contact.hpp"
 
 namespace suitkf::edit {
 
 namespace {
 
-// The clip has the CMU skeleton of data/mocap when every joint's name and parent match.
-bool is_cmu31(const bvh::Clip& clip) {
-  if (int(clip.joints.size()) != topologies::kCmu31Count) return false;
-  for (int j = 0; j < topologies::kCmu31Count; ++j) {
-    if (clip.joints[j].name != topologies::kCmu31[j].name ||
-        clip.joints[j].parent != topologies::kCmu31[j].parent)
+// The clip has a known skeleton (the CMU one of data/mocap, or the suit's, as suitkf export
+// writes it) when every joint's name and parent match.
+bool has_skeleton(const bvh::Clip& clip, const Segment* segments, int count) {
+  if (int(clip.joints.size()) != count) return false;
+  for (int j = 0; j < count; ++j) {
+    if (clip.joints[j].name != segments[j].name || clip.joints[j].parent != segments[j].parent)
       return false;
   }
   return true;
@@ -28,6 +30,8 @@ Status body_model_from_clip(const bvh::Clip& clip, const ClipUnits& units,
   model->count = 0;
   const int n = static_cast<int>(clip.joints.size());
   if (n > kMaxSegments) return Status::kTooManySegments;
+  const bool cmu = has_skeleton(clip, topologies::kCmu31, topologies::kCmu31Count);
+  const bool suit = has_skeleton(clip, topologies::kSuit23, topologies::kSuit23Count);
   for (int j = 0; j < n; ++j) {
     const bvh::Joint& joint = clip.joints[j];
     Segment& s = model->segments[j];
@@ -38,8 +42,10 @@ Status body_model_from_clip(const bvh::Clip& clip, const ClipUnits& units,
     s.has_sensor = true;
     if (!joint_overrides.empty() && j < int(joint_overrides.size())) {
       s.joint = joint_overrides[j];
-    } else if (is_cmu31(clip)) {
+    } else if (cmu) {
       s.joint = topologies::kCmu31Joints[j];
+    } else if (suit) {
+      s.joint = topologies::kSuit23Joints[j];
     }
   }
   model->count = n;

@@ -45,7 +45,8 @@ bool parse_double(const std::string& text, double* out) {
   errno = 0;
   char* end = nullptr;
   *out = std::strtod(text.c_str(), &end);
-  return !text.empty() && *end == '\0' && errno == 0 && std::isfinite(*out);
+  // The whole value: a NUL in it must not end the number early.
+  return !text.empty() && end == text.c_str() + text.size() && errno == 0 && std::isfinite(*out);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The device loop of the boards, run on the host over fakes: the same XbusBusSource over a byte
 // port that serves the prepared sensor stream, a fake clock, and a fake host link that sends
-// Start and then `after_start` (as the QEMU runner does: all are read at the first frame
-// boundary) and keeps every pose frame. The QEMU images run the same
+// `before_start` and then Start (as the QEMU runner does, so that the settings apply from frame
+// 0 on whenever the image reads them) and keeps every pose frame. The QEMU images run the same
 // code on the same bytes, so their pose frames can be compared frame by frame.
 #pragma once
 
@@ -21,7 +21,7 @@ namespace suitkf::firmware_test {
 template <class S>
 std::vector<protocol::PoseFrame> run_host_loop(
     const std::vector<uint8_t>& sensor_bytes, int frames,
-    const std::vector<protocol::Command>& after_start = {}) {
+    const std::vector<protocol::Command>& before_start = {}) {
   using namespace suitkf;
   fakes::FakeClock clock;
   fakes::FakeBytePort port(&clock, sensor_bytes, 32);
@@ -37,11 +37,11 @@ std::vector<protocol::PoseFrame> run_host_loop(
   if (loop.configure(boards::kSuit, boards::board_loop_config("host"), ports) != Status::kOk) {
     return out;
   }
+  for (const protocol::Command& c : before_start) link.inject_command(c);
   protocol::Command start;
   start.code = protocol::CommandCode::kStart;
   start.token = 1;
   link.inject_command(start);
-  for (const protocol::Command& c : after_start) link.inject_command(c);
   // One frame to read the Start, then one per row of input.
   for (int i = 0; i <= frames; ++i) loop.run_frame();
   for (const auto& m : link.received()) {

@@ -28,11 +28,16 @@
 
 #include "host_run/host_loop_run.hpp"
 #include "host_run/suit_stream.hpp"
-#include "qemu_runner/qemu_process.hpp"
 #include "suitkf/estimator/fixed_point.hpp"
+#include "suitkf/firmware/end_of_input.hpp"
+#include "suitkf/simrun/qemu_process.hpp"
 
 namespace suitkf::firmware_test {
 namespace {
+
+using simrun::QemuResult;
+using simrun::QemuRun;
+using simrun::run_qemu;
 
 // Float on the M4F against float on the host: the same C++ under -std=c++17 (no FMA contraction
 // by default: GCC's -ffp-contract=off in ISO mode) differs only where newlib's and glibc's sqrtf,
@@ -149,23 +154,28 @@ int run(const Args& a) {
   q.work_dir = a.work;
   q.timeout_s = a.timeout_s;
   q.sensor_bytes = stream.bytes;
-  protocol::Command start;
-  start.code = protocol::CommandCode::kStart;
-  start.token = 0x5354;
+  // The explicit end of the stream: the paced image waits for bytes as long as they take.
+  q.sensor_bytes.insert(q.sensor_bytes.end(), firmware::kEndOfInput,
+                        firmware::kEndOfInput + firmware::kEndOfInputSize);
+  // Settings go before Start: the image reads host bytes whenever QEMU delivers them, so only
+  // commands it takes while idle apply from frame 0 on, as in the host run, whatever the timing.
   uint8_t wire[protocol::kMaxWireFrameSize];
-  const protocol::EncodeResult e = protocol::encode_payload(start, protocol::ByteSpan(wire));
-  q.host_bytes.assign(wire, wire + e.size);
-  std::vector<protocol::Command> after_start;
+  std::vector<protocol::Command> before_start;
   if (a.constraint_weight >= 0) {
     protocol::Command w;
     w.code = protocol::CommandCode::kSetConstraintWeight;
     w.token = 0x5743;
     w.segment = protocol::kAllSegments;
     w.value = a.constraint_weight;
-    after_start.push_back(w);
+    before_start.push_back(w);
     const protocol::EncodeResult we = protocol::encode_payload(w, protocol::ByteSpan(wire));
     q.host_bytes.insert(q.host_bytes.end(), wire, wire + we.size);
   }
+  protocol::Command start;
+  start.code = protocol::CommandCode::kStart;
+  start.token = 0x5354;
+  const protocol::EncodeResult e = protocol::encode_payload(start, protocol::ByteSpan(wire));
+  q.host_bytes.insert(q.host_bytes.end(), wire, wire + e.size);
   const QemuResult r = run_qemu(q);
   if (!r.started || !r.error.empty()) {
     std::fprintf(stderr, "firmware_qemu_runner: %s\n", r.error.c_str());
@@ -216,7 +226,7 @@ int run(const Args& a) {
   if (missing > 0) return 1;
 
   if (a.scalar == "float") {
-    const auto host = run_host_loop<float>(stream.bytes, a.frames, after_start);
+    const auto host = run_host_loop<float>(stream.bytes, a.frames, before_start);
     const Comparison c = compare(poses, host, a.frames);
     std::printf(
         "  vs host float: max %.5f deg, RMS %.6f deg, %d Q14 values differ, %d status "
@@ -224,11 +234,11 @@ int run(const Args& a) {
         c.max_deg, c.rms_deg, c.bit_mismatches, c.status_mismatches, kFloatToleranceDeg);
     ok = ok && c.max_deg <= kFloatToleranceDeg && c.status_mismatches == 0;
   } else {
-    const auto host_fixed = run_host_loop<Fixed32>(stream.bytes, a.frames, after_start);
+    const auto host_fixed = run_host_loop<Fixed32>(stream.bytes, a.frames, before_start);
     const Comparison f = compare(poses, host_fixed, a.frames);
     std::printf("  vs host Fixed32: %d Q14 values differ, max %.5f deg (tolerance: identical)\n",
                 f.bit_mismatches, f.max_deg);
-    const auto host_double = run_host_loop<double>(stream.bytes, a.frames, after_start);
+    const auto host_double = run_host_loop<double>(stream.bytes, a.frames, before_start);
     const Comparison d = compare(poses, host_double, a.frames);
     std::printf(
         "  vs host double: RMS %.4f deg, max %.3f deg, %d status mismatches (tolerance: "

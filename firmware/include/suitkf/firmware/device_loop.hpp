@@ -6,7 +6,9 @@
 //             host speaks) and, every N frames, the diagnostics; sleep until the next instant.
 // A late or missing sensor costs only its own segment's freshness: collection ends at the
 // deadline whatever arrived. A frame that overruns the next instant skips the instants it missed
-// (the sequence number jumps, which the host sees as dropped frames) instead of drifting.
+// instead of drifting. Skipped instants get no frame and no sequence number: sequence numbers
+// count the frames the device produced, so a gap on the host is a frame lost on the way; the
+// skip shows in the timestamps, the measured frame rate and overruns().
 //
 // Freestanding: static storage only (the board owns one DeviceLoop as a static object), no heap,
 // no exceptions. S is the filter's scalar: float on the M4F, Fixed32 on the M3, double on a host.
@@ -84,7 +86,6 @@ class DeviceLoop {
     if (now >= next_us_ + period_us_) {
       const hal::TimeUs missed = (now - next_us_) / period_us_;
       next_us_ += missed * period_us_;
-      if (state_.running) sequence_ += static_cast<uint32_t>(missed);
       overruns_ += static_cast<uint32_t>(missed);
     }
   }

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "suitkf/estimator/body_model.hpp"
+#include "suitkf/estimator/topology_hash.hpp"
 
 namespace suitkf::firmware {
 
@@ -23,17 +24,8 @@ struct SuitConfig {
   uint32_t topology_hash = 0;  // sent in the hello so that the host can check its model
 };
 
-// FNV-1a over each segment's name and parent: two suits with the same tree and names hash alike,
-// whatever their offsets (the host keeps its own offsets).
-constexpr uint32_t topology_hash(const Segment* segments, int count) {
-  uint32_t h = 2166136261u;
-  for (int i = 0; i < count; ++i) {
-    for (const char* c = segments[i].name; *c != '\0'; ++c) {
-      h = (h ^ static_cast<uint8_t>(*c)) * 16777619u;
-    }
-    h = (h ^ static_cast<uint8_t>(segments[i].parent)) * 16777619u;
-  }
-  return h;
-}
+// The hello's topology_hash is suitkf::topology_hash (estimator/topology_hash.hpp): the same
+// fingerprint the host tools look suits up by.
+using suitkf::topology_hash;
 
 }  // namespace suitkf::firmware

@@ -20,9 +20,9 @@ struct ClipUnits {
 };
 
 // Builds the body model of a clip: one segment per joint, every joint carrying a sensor, with the
-// shipped default joint specs when the clip has the CMU skeleton (else free joints), replaced by
-// `joint_overrides` when that is not empty. kTooManySegments when the clip has more joints than
-// the estimator's capacity.
+// shipped default joint specs when the clip has the CMU or the suit skeleton (else free joints),
+// replaced by `joint_overrides` when that is not empty. kTooManySegments when the clip has more
+// joints than the estimator's capacity.
 Status body_model_from_clip(const bvh::Clip& clip, const ClipUnits& units,
                             BodyModel<kMaxSegments>* model,
                             const std::vector<JointSpec>& joint_overrides = {});

@@ -10,6 +10,7 @@
 
 #include "suitkf/boards/byte_ring.hpp"
 #include "suitkf/boards/systick_clock.hpp"
+#include "suitkf/firmware/end_of_input.hpp"
 #include "suitkf/hal/byte_port.hpp"
 #include "suitkf/hal/clock.hpp"
 
@@ -27,11 +28,11 @@ class CmsdkUart final : public hal::BytePort {
   // QEMU test images: QEMU's UART models take a byte per host main-loop iteration (about
   // 10 kB/s of wall time), far below the 1 Mbaud of the suit's bus in the image's virtual time,
   // so a test would see samples late depending on the host's load. With a paced clock, a read
-  // that finds nothing waits (WFI) with the clock frozen, as if the byte came on time; after
-  // kPacedGiveUpUs of silence it gives up and moves the clock on by its timeout, which is what
-  // the host runs' fake port does when its stream is exhausted. Same input, same frames.
+  // that finds nothing waits (WFI) with the clock frozen, as if the byte came on time, for as
+  // long as it takes; once the stream's end marker (firmware/end_of_input.hpp) has arrived,
+  // reads time out and move the clock on by their timeout, which is what the host runs' fake
+  // port does when its stream is exhausted. Same input, same frames, whatever the host's load.
   void set_paced(SysTickClock* clock) { paced_ = clock; }
-  static constexpr hal::TimeUs kPacedGiveUpUs = 100000;
 
   hal::IoResult read(uint8_t* dst, size_t capacity, uint32_t timeout_ms) override;
   hal::IoResult write(const uint8_t* src, size_t size, uint32_t timeout_ms) override;
@@ -40,9 +41,11 @@ class CmsdkUart final : public hal::BytePort {
  private:
   void drain_hardware();  // moves received bytes into the ring; interrupts off
   size_t pop_and_refill(uint8_t* dst, size_t capacity, bool* overrun);
-  bool paced_wait(uint32_t timeout_ms);  // false: gave up, clock moved on by the timeout
+  bool paced_wait(uint32_t timeout_ms);  // false: input over, clock moved on by the timeout
 
   SysTickClock* paced_ = nullptr;
+  firmware::EndOfInputMatcher end_;    // paced images only; fed by the interrupt
+  volatile bool input_ended_ = false;  // volatile: set by the interrupt, polled around WFI
   uint32_t base_;
   int rx_irq_;
   const hal::Clock* clock_ = nullptr;

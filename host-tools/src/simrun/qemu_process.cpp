@@ -1,5 +1,6 @@
-#include "qemu_runner/qemu_process.hpp"
+#include "suitkf/simrun/qemu_process.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -15,7 +16,7 @@
 
 extern char** environ;
 
-namespace suitkf::firmware_test {
+namespace suitkf::simrun {
 namespace {
 
 int listen_unix(const std::string& path, std::string* error) {
@@ -93,8 +94,20 @@ QemuResult run_qemu(const QemuRun& run) {
   argv.push_back(nullptr);
   const auto t0 = std::chrono::steady_clock::now();
   pid_t pid = 0;
-  if (::posix_spawnp(&pid, run.qemu.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+  posix_spawn_file_actions_t actions;
+  ::posix_spawn_file_actions_init(&actions);
+  if (!run.console_path.empty()) {
+    ::posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, run.console_path.c_str(),
+                                       O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  }
+  const int spawned =
+      ::posix_spawnp(&pid, run.qemu.c_str(), &actions, nullptr, argv.data(), environ);
+  ::posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) {
     r.error = "cannot start " + run.qemu;
+    ::close(sensor_listen);
+    ::close(host_listen);
     return r;
   }
   r.started = true;
@@ -104,6 +117,8 @@ QemuResult run_qemu(const QemuRun& run) {
     r.error = "QEMU did not connect its UARTs";
     ::kill(pid, SIGKILL);
     ::waitpid(pid, nullptr, 0);
+    for (int fd : {sensor_fd, host_fd, sensor_listen, host_listen})
+      if (fd >= 0) ::close(fd);
     return r;
   }
   std::thread feeder(
@@ -150,4 +165,4 @@ QemuResult run_qemu(const QemuRun& run) {
   return r;
 }
 
-}  // namespace suitkf::firmware_test
+}  // namespace suitkf::simrun

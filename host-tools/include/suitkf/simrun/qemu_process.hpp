@@ -1,13 +1,14 @@
 // Runs qemu-system-arm with the image's two UARTs on Unix sockets this process serves: the
 // sensor UART gets a prepared byte stream, the host-link UART gets the host's bytes and its
-// output is captured until QEMU exits (the image ends itself through semihosting).
+// output is captured until QEMU exits (the image ends itself through semihosting). Shared by
+// the firmware QEMU tests (tests/firmware/qemu_runner) and suitkf sim.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace suitkf::firmware_test {
+namespace suitkf::simrun {
 
 struct QemuRun {
   std::string qemu = "qemu-system-arm";
@@ -17,6 +18,8 @@ struct QemuRun {
   std::vector<uint8_t> sensor_bytes;
   std::vector<uint8_t> host_bytes;  // sent to the host-link UART once connected
   int timeout_s = 60;
+  // Where QEMU's stdout and stderr (the image's semihosting output) go: "" inherits them.
+  std::string console_path;
 };
 
 struct QemuResult {
@@ -30,4 +33,4 @@ struct QemuResult {
 
 QemuResult run_qemu(const QemuRun& run);
 
-}  // namespace suitkf::firmware_test
+}  // namespace suitkf::simrun

@@ -1,0 +1,54 @@
+// Where the simulated sensors' bytes go: the real firmware. An MCU image runs in
+// qemu-system-arm with the sensor bus on UART0 and the host link on UART1 (qemu_process.hpp);
+// "host" and "host-fixed" run the same loop built for the host (host_board.hpp). Each board
+// runs the suit's loop at boards::kSuitRateHz (boards/common/board_loop_config.hpp).
+//
+// The hook for the Linux board (the loop as a Linux process, being written): a BoardKind::kLinux
+// entry is listed so that --board linux is understood, and run_board() answers that it is not
+// there yet; its runner goes into run_board()'s switch and gets the same bytes in and out.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace suitkf::simrun {
+
+enum class BoardKind { kQemu, kHost, kLinux };
+
+struct BoardInfo {
+  const char* name;
+  BoardKind kind;
+  const char* qemu_machine;  // kQemu: -M
+  const char* scalar;        // the filter's arithmetic: "float" or "fixed"
+};
+
+const std::vector<BoardInfo>& known_boards();
+const BoardInfo* find_board(const std::string& name);  // nullptr if unknown
+double board_rate_hz(const BoardInfo& board);
+
+struct BoardRunOptions {
+  std::string elf;  // kQemu: the image (suitkf-BOARD.elf)
+  std::string qemu = "qemu-system-arm";
+  std::string work_dir;  // kQemu: sockets and the console file
+  int timeout_s = 600;
+  uint32_t max_frames = 1000000;  // kHost: a bound on the run
+};
+
+struct BoardRun {
+  std::string error;                  // empty on success
+  std::vector<uint8_t> device_bytes;  // everything the device sent on its host link
+  double wall_s = 0;
+  std::string console;  // kQemu: what the image printed through semihosting
+  int exit_status = 0;  // kQemu: QEMU's (the image's) exit status
+};
+
+// Runs the board on the sensor stream, with `host_bytes` sent to its host link first.
+BoardRun run_board(const BoardInfo& board, const BoardRunOptions& options,
+                   const std::vector<uint8_t>& sensor_bytes,
+                   const std::vector<uint8_t>& host_bytes);
+
+// Where the build puts a board's image for the QEMU tests: BUILD/mcu/board-NAME/suitkf-NAME.elf.
+std::string default_image_path(const std::string& build_dir, const BoardInfo& board);
+
+}  // namespace suitkf::simrun

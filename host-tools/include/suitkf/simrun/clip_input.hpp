@@ -1,0 +1,31 @@
+// The simulation's input from a mocap clip (the CMU skeleton of data/mocap/cmu): the clip, its
+// mapping onto the suit, and the suit segments' true world orientations resampled (slerp) from
+// the clip's rate to the board's loop rate.
+//
+// Frame 0 of the CMU conversions is an artificial T-pose one frame away from the capture (the
+// evaluation drops it too): the simulation starts at `first_frame` (1 by default); the output
+// clip's frames before it hold its first simulated pose, and the figures leave them out.
+#pragma once
+
+#include <string>
+
+#include "suitkf/bvh/bvh.hpp"
+#include "suitkf/sim/suit_retarget.hpp"
+#include "suitkf/simrun/resample.hpp"
+
+namespace suitkf::simrun {
+
+struct ClipInput {
+  bvh::Clip clip;
+  sim::SuitRetarget map;
+  int first_frame = 1;
+  double clip_rate_hz = 0;
+  double board_rate_hz = 0;
+  OrientationSeq truth_board;  // board frames x suit segments, q_world_segment
+};
+
+// False with *error ("FILE:LINE: ..." for a malformed file) when the clip cannot be used.
+bool load_clip_input(const std::string& path, double board_rate_hz, int first_frame, ClipInput* out,
+                     std::string* error);
+
+}  // namespace suitkf::simrun

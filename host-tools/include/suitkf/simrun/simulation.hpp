@@ -1,0 +1,55 @@
+// One simulated run, end to end: a mocap clip's motion -> the suit's sensors (a sensor model per
+// segment, seeded) at the board's loop rate -> their sensor protocol's bytes -> the real
+// firmware (an MCU image in QEMU, or the same loop built for the host) -> its pose frames through
+// a LinkSession into a suitkf log -> read back, resampled to the clip's frames and written in the
+// clip's skeleton -> figures against the clip (the ground truth).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "suitkf/bvh/bvh.hpp"
+#include "suitkf/simrun/board_runner.hpp"
+#include "suitkf/simrun/clip_input.hpp"
+#include "suitkf/simrun/link_log.hpp"
+#include "suitkf/simrun/sim_figures.hpp"
+#include "suitkf/simrun/suit_sensor_model.hpp"
+
+namespace suitkf::simrun {
+
+struct SimOptions {
+  std::string input;  // CLIP.bvh
+  std::string board = "mps2-an386";
+  std::string protocol = "xbus";
+  std::string transport = "uart";
+  SuitSensorModel model;  // uniform_sensor_model(...) then the file and the command line
+  uint64_t seed = 1;
+  int first_frame = 1;           // the CMU clips' frame 0 is a T-pose, not motion (clip_input.hpp)
+  std::string log_path;          // required
+  BoardRunOptions run;           // the image, QEMU, the work directory
+  float uncertainty = -1;        // >= 0: SetUncertainty(all segments) after Start
+  float constraint_weight = -1;  // >= 0: SetConstraintWeight(all segments) after Start
+};
+
+struct SimResult {
+  ClipInput input;
+  bvh::Clip raw_clip, out_clip;  // the raw sensors and the controller's output, in the clip
+  SimFigures figures;
+  LoggedRun logged;
+  BoardRun board;
+  int board_frames = 0;  // frames the sensors sent (at the board rate)
+  double board_rate_hz = 0;
+  long sensor_messages = 0, sensor_bytes = 0;
+  long model_dropouts = 0, model_spikes = 0, model_twists = 0;
+  int frames_received = 0, frames_held = 0;  // of board_frames, in the log
+  bool started = false;                      // Start was acked kOk
+  int commands_failed = 0;                   // other commands not acked kOk
+  bool bad_input = false;  // the failure was an option or the input file, not the run
+};
+
+// False with *error (and a partial *out) when a step fails; a bad option is reported before
+// anything runs.
+bool run_simulation(const SimOptions& options, SimResult* out, std::string* error);
+
+}  // namespace suitkf::simrun

@@ -1,0 +1,157 @@
+#include "suitkf/simrun/sim_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace suitkf::simrun {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string three(double truth, double raw, double filtered) {
+  return "{\"truth\": " + num(truth) + ", \"raw\": " + num(raw) +
+         ", \"filtered\": " + num(filtered) + "}";
+}
+
+std::string cell(double v, const char* format) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string report_json(const SimOptions& o, const SimResult& r) {
+  const SimFigures& f = r.figures;
+  const log::PoseStream& s = r.logged.stream;
+  const double ms_per_frame = f.rate_hz > 0 ? 1000.0 / f.rate_hz : 0;
+  std::ostringstream j;
+  j << "{\n  \"input\": " << quoted(o.input) << ",\n  \"board\": " << quoted(o.board)
+    << ",\n  \"protocol\": " << quoted(o.protocol) << ",\n  \"transport\": " << quoted(o.transport)
+    << ",\n  \"seed\": " << o.seed << ",\n  \"log\": " << quoted(o.log_path)
+    << ",\n  \"clip\": {\"frames\": " << r.input.clip.frame_count
+    << ", \"rate_hz\": " << num(r.input.clip_rate_hz)
+    << ", \"first_frame_compared\": " << f.first_frame << ", \"frames_compared\": " << f.frames
+    << "},\n";
+  j << "  \"board_rate_hz\": " << num(r.board_rate_hz)
+    << ",\n  \"sensor_stream\": {\"frames\": " << r.board_frames
+    << ", \"messages\": " << r.sensor_messages << ", \"bytes\": " << r.sensor_bytes
+    << ", \"dropouts\": " << r.model_dropouts << ", \"spikes\": " << r.model_spikes
+    << ", \"twists\": " << r.model_twists << "},\n";
+  j << "  \"frames\": {\"sent_by_sensors\": " << r.board_frames
+    << ", \"received\": " << r.frames_received << ", \"held\": " << r.frames_held
+    << ", \"missed\": " << s.missed_frames << ", \"gaps\": " << s.gaps.size()
+    << ", \"duplicates\": " << s.duplicate_frames << ", \"restarts\": " << s.restarts
+    << ", \"undecodable\": " << s.undecodable << ", \"pose_frames_in_log\": " << s.poses.size()
+    << ", \"log_records\": " << r.logged.read_report.records
+    << ", \"corrupt_records\": " << r.logged.read_report.corrupt_records << "},\n";
+  if (!s.diagnostics.empty()) {
+    const protocol::Diagnostics& d = s.diagnostics.back();
+    j << "  \"device_diagnostics\": {\"frame_rate_hz\": " << num(d.frame_rate_hz_x100 / 100.0)
+      << ", \"dropped_samples\": " << d.dropped_samples
+      << ", \"stale_samples\": " << d.stale_samples
+      << ", \"filter_time_mean_us\": " << d.filter_time_mean_us
+      << ", \"filter_time_max_us\": " << d.filter_time_max_us
+      << ", \"link_frames_dropped\": " << d.link_frames_dropped << "},\n";
+  }
+  j << "  \"joint_angle_rms_deg\": {\n    \"definition\": \"rotation of each joint that carries "
+       "a sensor relative to its nearest ancestor that carries one (the root: world)\",\n"
+    << "    \"all\": {\"raw\": " << num(f.raw_rms_deg)
+    << ", \"filtered\": " << num(f.filtered_rms_deg) << "},\n    \"joints\": [";
+  for (size_t i = 0; i < f.joints.size(); ++i) {
+    const JointError& e = f.joints[i];
+    j << (i ? ",\n      " : "\n      ") << "{\"joint\": " << quoted(e.joint)
+      << ", \"relative_to\": " << quoted(e.relative_to) << ", \"raw\": " << num(e.raw_deg)
+      << ", \"filtered\": " << num(e.filtered_deg) << "}";
+  }
+  j << "\n    ]\n  },\n";
+  j << "  \"jitter_deg_s2\": "
+    << three(f.truth.jitter_deg_s2, f.raw.jitter_deg_s2, f.filtered.jitter_deg_s2) << ",\n";
+  j << "  \"lag_ms\": "
+    << three(0, f.raw.lag_frames * ms_per_frame, f.filtered.lag_frames * ms_per_frame) << ",\n";
+  j << "  \"dof_violation_deg\": "
+    << three(f.truth.dof_violation_deg, f.raw.dof_violation_deg, f.filtered.dof_violation_deg)
+    << ",\n";
+  j << "  \"range_violation_pct\": "
+    << three(f.truth.range_violation_pct, f.raw.range_violation_pct, f.filtered.range_violation_pct)
+    << ",\n";
+  j << "  \"foot_skate_m_s\": "
+    << three(f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s) << ",\n";
+  j << "  \"wall_s\": " << num(r.board.wall_s)
+    << ",\n  \"sensor_model\": " << quoted(format_suit_sensor_model(o.model)) << "\n}\n";
+  return j.str();
+}
+
+std::string report_table(const SimOptions& o, const SimResult& r) {
+  const SimFigures& f = r.figures;
+  const log::PoseStream& s = r.logged.stream;
+  const double ms = f.rate_hz > 0 ? 1000.0 / f.rate_hz : 0;
+  std::ostringstream t;
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "%s on %s: %d sensor frames at %.0f Hz (%ld %s messages, %ld bytes) -> %d pose "
+                "frames logged, %llu missed, %d held; %.1f s\n",
+                o.input.c_str(), o.board.c_str(), r.board_frames, r.board_rate_hz,
+                r.sensor_messages, o.protocol.c_str(), r.sensor_bytes, r.frames_received,
+                static_cast<unsigned long long>(s.missed_frames), r.frames_held, r.board.wall_s);
+  t << line;
+  std::snprintf(line, sizeof line, "%-16s %-14s %10s %10s\n", "joint", "relative to", "raw",
+                "filtered");
+  t << "joint-angle RMS error (deg) against the clip, frames " << f.first_frame << ".."
+    << f.first_frame + f.frames - 1 << " at " << cell(f.rate_hz, "%.0f") << " Hz\n"
+    << line;
+  for (const JointError& e : f.joints) {
+    std::snprintf(line, sizeof line, "%-16s %-14s %10.2f %10.2f\n", e.joint.c_str(),
+                  e.relative_to.empty() ? "(world)" : e.relative_to.c_str(), e.raw_deg,
+                  e.filtered_deg);
+    t << line;
+  }
+  std::snprintf(line, sizeof line, "%-31s %10.2f %10.2f\n", "all sensed joints", f.raw_rms_deg,
+                f.filtered_rms_deg);
+  t << line;
+  std::snprintf(line, sizeof line, "\n%-31s %10s %10s %10s\n", "", "truth", "raw", "filtered");
+  t << line;
+  auto row = [&](const char* name, double a, double b, double c, const char* format) {
+    std::snprintf(line, sizeof line, "%-31s %10s %10s %10s\n", name, cell(a, format).c_str(),
+                  cell(b, format).c_str(), cell(c, format).c_str());
+    t << line;
+  };
+  row("jitter (deg/s^2)", f.truth.jitter_deg_s2, f.raw.jitter_deg_s2, f.filtered.jitter_deg_s2,
+      "%.0f");
+  row("lag (ms)", 0, f.raw.lag_frames * ms, f.filtered.lag_frames * ms, "%.1f");
+  row("DOF violation, hinges (deg)", f.truth.dof_violation_deg, f.raw.dof_violation_deg,
+      f.filtered.dof_violation_deg, "%.2f");
+  row("range violations (%)", f.truth.range_violation_pct, f.raw.range_violation_pct,
+      f.filtered.range_violation_pct, "%.2f");
+  row("foot skate (m/s)", f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s,
+      "%.3f");
+  return t.str();
+}
+
+}  // namespace suitkf::simrun

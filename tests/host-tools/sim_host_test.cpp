@@ -1,0 +1,89 @@
+// suitkf sim end to end on the host build of the boards' loop (board "host"): a real CMU walk
+// through the simulated sensors, the Xbus byte stream, the device loop, the suit link, a
+// LinkSession and a suitkf log, back into the clip's skeleton, against the clip.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <string>
+
+#include "suitkf/simrun/simulation.hpp"
+
+namespace suitkf::simrun {
+namespace {
+
+const std::string kClip = SUITKF_DATA_DIR "/mocap/cmu/02_01.bvh";  // a walk, 344 frames
+
+SimOptions host_options(uint64_t seed, const std::string& log_name) {
+  SimOptions o;
+  o.input = kClip;
+  o.board = "host";
+  o.model = uniform_sensor_model(*log::find_topology("suit23"), sim::SensorModelParams{});
+  std::string error;
+  EXPECT_TRUE(set_suit_sensor_param("noise-deg", "2", &o.model, &error)) << error;
+  o.seed = seed;
+  // The boards' hinge constraints are the suit's anatomical axes; the CMU subject's knees and
+  // elbows hinge 20 and 30 degrees off them (cmu31_joints.hpp), so at weight 1 the filter pulls
+  // those joints off the truth (docs/sim.md). Weight 0 measures the filter itself.
+  o.constraint_weight = 0;
+  o.log_path = ::testing::TempDir() + log_name + std::to_string(::getpid()) + ".skflog";
+  return o;
+}
+
+TEST(SimHost, FiltersARealClipThroughTheFirmwareLoopWithEveryFrameAccountedFor) {
+  const SimOptions o = host_options(7, "sim_host_a");
+  SimResult r;
+  std::string error;
+  ASSERT_TRUE(run_simulation(o, &r, &error)) << error;
+  EXPECT_TRUE(r.started);
+  // 343 frames at 120 Hz after the T-pose frame: 2.85 s, 285 frames at the board's 100 Hz.
+  EXPECT_EQ(r.board_frames, 285);
+  EXPECT_EQ(r.frames_received, r.board_frames);
+  EXPECT_EQ(r.frames_held, 0);
+  EXPECT_EQ(r.logged.stream.missed_frames, 0u);
+  EXPECT_EQ(r.logged.stream.undecodable, 0u);
+  EXPECT_EQ(r.logged.session.bad_frames, 0u);
+  // Same skeleton, channel layout and frame count as the clip.
+  ASSERT_EQ(r.out_clip.frame_count, r.input.clip.frame_count);
+  ASSERT_EQ(r.out_clip.joints.size(), r.input.clip.joints.size());
+  for (size_t j = 0; j < r.out_clip.joints.size(); ++j) {
+    EXPECT_EQ(r.out_clip.joints[j].name, r.input.clip.joints[j].name);
+    EXPECT_EQ(r.out_clip.joints[j].parent, r.input.clip.joints[j].parent);
+    EXPECT_EQ(r.out_clip.joints[j].channels, r.input.clip.joints[j].channels);
+  }
+  // The figures cover the 17 sensed joints, and the filter beats its raw input at 2 degrees.
+  EXPECT_EQ(r.figures.joints.size(), 17u);
+  EXPECT_GT(r.figures.raw_rms_deg, 2.0);
+  EXPECT_LT(r.figures.filtered_rms_deg, r.figures.raw_rms_deg);
+  EXPECT_LT(r.figures.filtered.jitter_deg_s2, r.figures.raw.jitter_deg_s2);
+  EXPECT_GT(r.figures.filtered.lag_frames, 0.0);
+  EXPECT_TRUE(std::isfinite(r.figures.truth.foot_skate_m_s));
+}
+
+TEST(SimHost, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
+  SimResult a, b, c;
+  std::string error;
+  ASSERT_TRUE(run_simulation(host_options(3, "sim_host_b"), &a, &error)) << error;
+  ASSERT_TRUE(run_simulation(host_options(3, "sim_host_c"), &b, &error)) << error;
+  ASSERT_TRUE(run_simulation(host_options(4, "sim_host_d"), &c, &error)) << error;
+  EXPECT_EQ(a.out_clip.values, b.out_clip.values);
+  EXPECT_EQ(a.figures.filtered_rms_deg, b.figures.filtered_rms_deg);
+  EXPECT_NE(a.out_clip.values, c.out_clip.values);
+}
+
+TEST(SimHost, ABadBoardOrProtocolIsAnInputErrorBeforeAnythingRuns) {
+  SimOptions o = host_options(1, "sim_host_e");
+  o.board = "nonesuch";
+  SimResult r;
+  std::string error;
+  EXPECT_FALSE(run_simulation(o, &r, &error));
+  EXPECT_TRUE(r.bad_input);
+  EXPECT_NE(error.find("nonesuch"), std::string::npos);
+  o = host_options(1, "sim_host_f");
+  o.board = "linux";  // listed, no runner yet: a runtime failure that says where the hook is
+  EXPECT_FALSE(run_simulation(o, &r, &error));
+  EXPECT_FALSE(r.bad_input);
+  EXPECT_NE(error.find("board_runner.cpp"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace suitkf::simrun

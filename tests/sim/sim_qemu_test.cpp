@@ -1,0 +1,61 @@
+// suitkf sim on the real Cortex-M4F image in qemu-system-arm, on a short real CMU clip (02_03,
+// 144 board frames, 76 kB of Xbus at QEMU's ~10 kB/s): every frame arrives and is logged, and the
+// image's output equals the host build's on the same bytes within the float tolerance of the
+// firmware QEMU tests (0.01 deg, one Q14 step).
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <string>
+
+#include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/simrun/simulation.hpp"
+
+namespace suitkf::simrun {
+namespace {
+
+SimOptions options(const std::string& board, const std::string& work) {
+  SimOptions o;
+  o.input = SUITKF_DATA_DIR "/mocap/cmu/02_03.bvh";
+  o.board = board;
+  o.model = uniform_sensor_model(*log::find_topology("suit23"), sim::SensorModelParams{});
+  std::string error;
+  EXPECT_TRUE(set_suit_sensor_param("noise_deg", "2", &o.model, &error)) << error;
+  EXPECT_TRUE(set_suit_sensor_param("dropout_rate_hz", "0.5", &o.model, &error)) << error;
+  o.seed = 11;
+  o.log_path = work + "/" + board + ".skflog";
+  o.run.elf = SUITKF_SIM_IMAGE;
+  o.run.work_dir = work;
+  o.run.timeout_s = 100;
+  return o;
+}
+
+TEST(SimQemu, TheImageInQemuLogsEveryFrameAndMatchesTheHostBuild) {
+  char work[] = "/tmp/suitkf-simq-XXXXXX";
+  ASSERT_NE(::mkdtemp(work), nullptr);
+  SimResult qemu, host;
+  std::string error;
+  ASSERT_TRUE(run_simulation(options("mps2-an386", work), &qemu, &error)) << error;
+  ASSERT_TRUE(run_simulation(options("host", work), &host, &error)) << error;
+  EXPECT_EQ(qemu.board_frames, 144);
+  EXPECT_EQ(qemu.frames_received, qemu.board_frames);
+  EXPECT_EQ(qemu.logged.stream.missed_frames, 0u);
+  EXPECT_EQ(qemu.logged.session.bad_frames, 0u);
+  EXPECT_GT(qemu.model_dropouts, 0);
+  ASSERT_EQ(qemu.out_clip.frame_count, qemu.input.clip.frame_count);
+  double max_deg = 0;
+  for (int f = 0; f < qemu.out_clip.frame_count; ++f) {
+    const auto a = bvh::global_rotations(qemu.out_clip, f);
+    const auto b = bvh::global_rotations(host.out_clip, f);
+    for (size_t j = 0; j < a.size(); ++j) max_deg = std::max(max_deg, a[j].angularDistance(b[j]));
+  }
+  EXPECT_LT(max_deg * 180.0 / M_PI, 0.01);
+  EXPECT_NEAR(qemu.figures.filtered_rms_deg, host.figures.filtered_rms_deg, 0.01);
+  for (const char* f : {"/mps2-an386.skflog", "/host.skflog", "/qemu-console.txt"})
+    ::unlink((std::string(work) + f).c_str());
+  ::rmdir(work);
+}
+
+}  // namespace
+}  // namespace suitkf::simrun
