@@ -40,8 +40,8 @@ constexpr const char* kSimUsage =
     "  --elf IMAGE        the board's image (default: BUILD/mcu/board-B/suitkf-B.elf)\n"
     "  --qemu PATH        qemu-system-arm\n"
     "  --timeout-s S      give up on QEMU after S seconds (default 600)\n"
-    "  --uncertainty U    SetUncertainty(all segments) on the device after Start\n"
-    "  --weight W         SetConstraintWeight(all segments) on the device after Start\n"
+    "  --uncertainty U    SetUncertainty(all segments) on the device before Start\n"
+    "  --weight W         SetConstraintWeight(all segments) on the device before Start\n"
     "  --first-frame N    the first clip frame simulated (default 1: CMU frame 0 is a T-pose)\n"
     "The firmware runs at the boards' rate (100 Hz): the clip is resampled to it and the output\n"
     "back to the clip's frames. OUT.bvh has the clip's skeleton and frame count.\n";

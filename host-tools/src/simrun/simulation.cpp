@@ -10,10 +10,9 @@ namespace {
 
 constexpr uint32_t kFirstSampleTimeUs = 1000000;  // the sensors' clock at frame 0
 
+// Settings first, then Start: the board takes the settings while idle, so they hold from the
+// first frame on whenever its UART delivers them (QEMU's pace depends on the host's load).
 bool send_commands(const SimOptions& o, SimLink* link, uint16_t* start_token, std::string* error) {
-  protocol::Command start;
-  start.code = protocol::CommandCode::kStart;
-  if (!link->send(start, start_token, error)) return false;
   uint16_t token = 0;
   if (o.uncertainty >= 0) {
     protocol::Command c;
@@ -29,7 +28,9 @@ bool send_commands(const SimOptions& o, SimLink* link, uint16_t* start_token, st
     c.value = o.constraint_weight;
     if (!link->send(c, &token, error)) return false;
   }
-  return true;
+  protocol::Command start;
+  start.code = protocol::CommandCode::kStart;
+  return link->send(start, start_token, error);
 }
 
 std::string describe_run(const SimOptions& o) {
