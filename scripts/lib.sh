@@ -33,3 +33,12 @@ build_host() {
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$BUILD" -j "$JOBS"
 }
+
+# The in-process suites of what takes outside input, under AddressSanitizer and
+# UndefinedBehaviorSanitizer (ctest label sanitize; tests/CMakeLists.txt lists them).
+SANITIZE_BUILD="$ROOT/build/sanitize"
+build_sanitize() {
+  cmake -S "$ROOT" -B "$SANITIZE_BUILD" -DSUITKF_SANITIZE=ON -DCMAKE_BUILD_TYPE=None \
+    -DCMAKE_CXX_FLAGS="-O1 -g1" -DCMAKE_C_FLAGS="-O1 -g1" >/dev/null
+  cmake --build "$SANITIZE_BUILD" -j "$JOBS" --target sanitize_tests
+}

@@ -2,9 +2,19 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 if(SUITKF_SANITIZE)
-  # The sanitizer tree runs the GoogleTest suites only, every one labelled sanitize. The tests
-  # that drive other programs (QEMU images, the kernel guest, the browser, the fuzzers, the MCU
-  # builds) are add_test() calls: they run in the host tree, so here add_test does nothing.
+  # The sanitizer tree (build/sanitize) runs, under ASan and UBSan, the suites of everything that
+  # takes outside input or manages memory by hand: the wire decoders, the parsers, the log, the
+  # transports, the logger, the device loop and the filter's fault tests, all labelled sanitize.
+  # The numerical suites run in the host tree only: all of them again with sanitizers would not
+  # fit scripts/test's time on two cores (docs/testing.md). Build: --target sanitize_tests.
+  set(SUITKF_SANITIZE_TESTS
+      protocol_test sensors_test log_test log_export_test link_session_test bvh_test
+      suit_recording_test joint_file_test sensor_model_test sim_sensor_model_test tcp_stream_test
+      can_test serial_umockdev_test usb_bulk_umockdev_test hid_umockdev_test device_loop_test
+      xbus_bus_source_test filter_faults_test view_server_test)
+  add_custom_target(sanitize_tests)
+  # Tests that drive other programs (QEMU images, the kernel guest, the browser, the fuzzers,
+  # the MCU builds) are add_test() calls: they run in the host tree, so here they do nothing.
   function(add_test)
   endfunction()
   function(set_tests_properties)
@@ -20,6 +30,11 @@ function(suitkf_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SUITKF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   if(SUITKF_SANITIZE)
+    if(NOT name IN_LIST SUITKF_SANITIZE_TESTS)
+      set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+      return()
+    endif()
+    add_dependencies(sanitize_tests ${name})
     set(T_LABELS sanitize)
   endif()
   set(serial FALSE)
