@@ -41,8 +41,12 @@ function(suitkf_add_test name)
   if(T_SERIAL)
     set(serial TRUE)
   endif()
+  set(environment "")
+  if(SUITKF_SANITIZE)
+    set(environment "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitize/lsan.supp")
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" RUN_SERIAL ${serial}
-                       DISCOVERY_TIMEOUT 60)
+                       ENVIRONMENT "${environment}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 include(${PROJECT_SOURCE_DIR}/cmake/guest_test.cmake)

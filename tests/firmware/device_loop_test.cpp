@@ -175,7 +175,7 @@ TEST(DeviceLoop, ALateSampleOfAnEarlierInstantIsDroppedNotFused) {
   });
   rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
   rig.run(20);
-  const protocol::PoseFrame& last = rig.poses().back().pose;
+  const protocol::PoseFrame last = rig.poses().back().pose;  // a copy: poses() is a temporary
   EXPECT_EQ(last.segments[1].status, protocol::SegmentStatus::kFresh);
   EXPECT_EQ(last.segments[2].status, protocol::SegmentStatus::kPredicted);
   EXPECT_EQ(rig.loop.diagnostics().dropped(), 20u);

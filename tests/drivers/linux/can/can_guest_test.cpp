@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <thread>
 
@@ -48,7 +49,7 @@ CanFrame frame(uint32_t id, bool extended, std::initializer_list<uint8_t> data) 
   f.id = id;
   f.extended = extended;
   f.dlc = static_cast<uint8_t>(data.size());
-  std::memcpy(f.data, data.begin(), data.size());
+  std::copy(data.begin(), data.end(), f.data);  // memcpy from an empty list would pass null
   return f;
 }
 

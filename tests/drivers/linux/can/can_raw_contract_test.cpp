@@ -6,6 +6,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "can_raw_contract_peer.hpp"
@@ -34,7 +35,7 @@ can_frame raw_frame(canid_t id, std::initializer_list<uint8_t> data) {
   can_frame f{};
   f.can_id = id;
   f.len = static_cast<uint8_t>(data.size());
-  std::memcpy(f.data, data.begin(), data.size());
+  std::copy(data.begin(), data.end(), f.data);  // memcpy from an empty list would pass null
   return f;
 }
 
