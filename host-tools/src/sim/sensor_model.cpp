@@ -74,7 +74,8 @@ SensorStream simulate_sensors(const std::vector<std::vector<Eigen::Quaterniond>>
   std::normal_distribution<double> gauss(0.0, 1.0);
   for (int s = 0; s < n; ++s) {
     // One generator per sensor, seeded from (seed, index): adding a sensor changes no other.
-    std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(s)};
+    std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
+                      static_cast<uint32_t>(s)};
     std::mt19937_64 rng(seq);
     const Eigen::Quaterniond mount = exp_map(random_unit(rng) * p.mounting_deg * kDegToRad);
     out.q_sensor_segment.push_back(mount);

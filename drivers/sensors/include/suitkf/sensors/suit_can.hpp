@@ -151,10 +151,10 @@ inline DecodeStatus encode_error(uint8_t node_id, NodeError error, uint8_t detai
 
 // ---- Decoder (controller side).
 //
-// Rejections, each with its own status: extended ids, controller error frames and ids outside our four ranges -> kBadId
-// (includes node id 0 in the heartbeat/orientation ranges); remote frames -> kUnsupported;
-// wrong dlc -> kBadDlc; |q| off by more than kUnitNormTolerance -> kNotUnit; unknown heartbeat
-// state or error code -> kOutOfRange. On any rejection *out is left untouched.
+// Rejections, each with its own status: extended ids, controller error frames and ids outside our
+// four ranges -> kBadId (includes node id 0 in the heartbeat/orientation ranges); remote frames ->
+// kUnsupported; wrong dlc -> kBadDlc; |q| off by more than kUnitNormTolerance -> kNotUnit; unknown
+// heartbeat state or error code -> kOutOfRange. On any rejection *out is left untouched.
 inline DecodeStatus decode(const CanFrame& f, Message* out) {
   if (out == nullptr) return DecodeStatus::kBufferTooSmall;
   if (f.extended || f.error || f.id > 0x7FF) return DecodeStatus::kBadId;
