@@ -641,5 +641,17 @@ TEST(BvhPose, GlobalRotationsComposeParentsBeforeChildren) {
   EXPECT_LT(angle_between(g[0], local_rotation(c, f, 0)), 1e-15);
 }
 
+// Found by fuzz_bvh (tests/fuzz/corpus/bvh/regress_no_channels_huge_frames.bvh): a clip without
+// channels claimed 722 million frames in 121 bytes, and writing it back took minutes.
+TEST(BvhParse, AClipWithoutChannelsCannotClaimMoreFramesThanItsLines) {
+  const std::string head = "HIERARCHY\nROOT Root\n{\n  OFFSET 0 0 0\n}\nMOTION\n";
+  const ParseResult huge = parse(head + "Frames: 722237611\nFrame Time: 0\n");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error.message.find("without channels"), std::string::npos) << huge.error.message;
+  const ParseResult three = parse(head + "Frames: 3\nFrame Time: 0.1\n\n\n\n");
+  ASSERT_TRUE(three.ok()) << three.error.message;
+  EXPECT_EQ(three.clip.frame_count, 3);
+}
+
 }  // namespace
 }  // namespace suitkf::bvh

@@ -506,10 +506,14 @@ class Parser {
     const std::string declared =
         "'Frames: " + std::to_string(frames) + "' on line " + std::to_string(frames_line);
     int seen = 0;
+    int blank_lines = 0;
     while (lx_.next_line()) {
       const auto& toks = lx_.tokens();
       const int line = lx_.line();
-      if (toks.empty()) continue;  // blank line (a frame of a clip without channels, too)
+      if (toks.empty()) {  // blank line (a frame of a clip without channels, too)
+        ++blank_lines;
+        continue;
+      }
       if (seen == frames) return fail(line, "more frame lines than " + declared + " declares");
       if (toks.size() != cc) {
         return fail(line, "frame " + std::to_string(seen) + " has " + std::to_string(toks.size()) +
@@ -525,6 +529,13 @@ class Parser {
     if (seen < frames && cc > 0) {
       return fail(lx_.eof_line(), "file ends after " + std::to_string(seen) + " frame lines, but " +
                                       declared + " declares " + std::to_string(frames));
+    }
+    // Without channels a frame is a blank line: the file must hold them (give or take the final
+    // newline), or a short file could claim a billion frames that every reader then walks.
+    if (cc == 0 && frames > blank_lines + 1) {
+      return fail(lx_.eof_line(), "a clip without channels: " + declared + " declares " +
+                                      std::to_string(frames) + " frames, but only " +
+                                      std::to_string(blank_lines) + " frame lines follow");
     }
     if (cc == 0) clip_.values.clear();
     return true;
