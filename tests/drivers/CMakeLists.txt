@@ -1,4 +1,5 @@
 suitkf_add_test(protocol_test SOURCES protocol_test.cpp LIBS suitkf::protocol LABELS unit)
+target_include_directories(protocol_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 suitkf_add_test(sensors_test SOURCES sensors_test.cpp LIBS suitkf::sensors LABELS unit)
 if(SUITKF_LINUX_DRIVERS)
   add_subdirectory(linux)

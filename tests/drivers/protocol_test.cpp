@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "suit_link_samples.hpp"
 #include "suitkf/protocol/cobs.hpp"
 #include "suitkf/protocol/crc.hpp"
 #include "suitkf/protocol/span.hpp"
@@ -60,85 +61,11 @@ Bytes raw_frame(uint8_t version, uint8_t type, uint16_t length_field, const Byte
   return w;
 }
 
+using test_support::same_message;
+using test_support::sample_messages;
+
 Message sample_pose(uint32_t sequence, uint8_t segments = 23) {
-  Message m;
-  m.type = MessageType::kPoseFrame;
-  PoseFrame& p = m.pose;
-  p.sequence = sequence;
-  p.timestamp_us = 0x0123456789ABCDEFull + sequence;
-  p.root_position_mm[0] = -1234567;
-  p.root_position_mm[1] = 987;
-  p.root_position_mm[2] = INT32_MIN;
-  p.flags = kPoseRootPositionValid;
-  p.segment_count = segments;
-  for (uint8_t i = 0; i < segments; ++i) {
-    p.segments[i].q_world_segment_q14[0] = static_cast<int16_t>(kQ14One - i);
-    p.segments[i].q_world_segment_q14[1] = static_cast<int16_t>(-i * 100);
-    p.segments[i].q_world_segment_q14[2] = (i == 0) ? INT16_MIN : 0;  // zeros exercise COBS
-    p.segments[i].q_world_segment_q14[3] = static_cast<int16_t>(i * 7);
-    p.segments[i].status = static_cast<SegmentStatus>(i % kSegmentStatusCount);
-  }
-  return m;
-}
-
-std::vector<Message> every_message() {
-  std::vector<Message> all;
-  Message hello;
-  hello.type = MessageType::kDeviceHello;
-  hello.hello.firmware_major = 1;
-  hello.hello.firmware_minor = 2;
-  hello.hello.firmware_patch = 300;
-  hello.hello.board_id = 0x0405;
-  const char name[] = "stm32f405";
-  std::memcpy(hello.hello.board_name, name, sizeof(name));
-  hello.hello.topology_hash = 0xDEADBEEF;
-  hello.hello.segment_count = 23;
-  hello.hello.frame_rate_hz = 240;
-  all.push_back(hello);
-  all.push_back(sample_pose(7));
-  all.push_back(sample_pose(8, 0));
-  all.push_back(sample_pose(9, kMaxSegments));
-  Message diag;
-  diag.type = MessageType::kDiagnostics;
-  diag.diagnostics = {0xFFFFFFFFFFull, 23987, 12, 34, 410, 655, 3, 1};
-  all.push_back(diag);
-  const Command commands[] = {
-      {1, CommandCode::kStart},
-      {2, CommandCode::kStop},
-      {3, CommandCode::kSetUncertainty, 5, 0.005f},
-      {4, CommandCode::kSetConstraintWeight, kAllSegments, 2.5f},
-      {5, CommandCode::kCalibrateMounting, 0, 0.0f, CalibrationPose::kTPose},
-      {0xFFFF, CommandCode::kRebootToBootloader, 0, 0.0f, CalibrationPose::kNPose,
-       kBootloaderMagic},
-  };
-  for (const Command& c : commands) {
-    Message m;
-    m.type = MessageType::kCommand;
-    m.command = c;
-    all.push_back(m);
-  }
-  Message ack;
-  ack.type = MessageType::kAck;
-  ack.ack = {0xBEEF, CommandCode::kCalibrateMounting, AckResult::kFailed};
-  all.push_back(ack);
-  return all;
-}
-
-bool same(const Message& a, const Message& b) {
-  if (a.type != b.type) return false;
-  switch (a.type) {
-    case MessageType::kDeviceHello:
-      return a.hello == b.hello;
-    case MessageType::kPoseFrame:
-      return a.pose == b.pose;
-    case MessageType::kDiagnostics:
-      return a.diagnostics == b.diagnostics;
-    case MessageType::kCommand:
-      return a.command == b.command;
-    case MessageType::kAck:
-      return a.ack == b.ack;
-  }
-  return false;
+  return test_support::pose_message(sequence, segments);
 }
 
 struct Collector {
@@ -242,18 +169,18 @@ TEST(Cobs, ReportsEachErrorDistinctly) {
 // --- Messages ----------------------------------------------------------------------------------
 
 TEST(SuitLink, EveryMessageRoundTrips) {
-  for (const Message& m : every_message()) {
+  for (const Message& m : sample_messages()) {
     const Bytes w = encode(m);
     ASSERT_GE(w.size(), 2u);
     EXPECT_EQ(w.back(), 0);
     for (size_t i = 0; i + 1 < w.size(); ++i) ASSERT_NE(w[i], 0);
     Message out;
     ASSERT_EQ(decode_cobs_frame(view(w).first(w.size() - 1), out), Status::kOk);
-    EXPECT_TRUE(same(m, out)) << static_cast<int>(m.type);
+    EXPECT_TRUE(same_message(m, out)) << static_cast<int>(m.type);
     Collector c;
     c.push(w);
     ASSERT_EQ(c.got.size(), 1u);
-    EXPECT_TRUE(same(m, c.got[0]));
+    EXPECT_TRUE(same_message(m, c.got[0]));
   }
 }
 
@@ -364,14 +291,14 @@ TEST(FrameDecoder, SkipsGarbageBeforeAndBetweenFrames) {
 TEST(FrameDecoder, DeliversFramesSplitAcrossPushesByteByByte) {
   Collector c;
   Bytes stream;
-  for (const Message& m : every_message()) {
+  for (const Message& m : sample_messages()) {
     const Bytes w = encode(m);
     stream.insert(stream.end(), w.begin(), w.end());
   }
   for (uint8_t b : stream) c.push({b});
-  const auto all = every_message();
+  const auto all = sample_messages();
   ASSERT_EQ(c.got.size(), all.size());
-  for (size_t i = 0; i < all.size(); ++i) EXPECT_TRUE(same(all[i], c.got[i]));
+  for (size_t i = 0; i < all.size(); ++i) EXPECT_TRUE(same_message(all[i], c.got[i]));
   EXPECT_EQ(c.decoder.stats().bytes_received, stream.size());
 }
 

@@ -11,7 +11,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 set(SUITKF_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../../..)
 set(decoder_includes ${SUITKF_ROOT}/hal/include ${SUITKF_ROOT}/drivers/protocol/include
-    ${SUITKF_ROOT}/drivers/sensors/include)
+    ${SUITKF_ROOT}/drivers/sensors/include ${SUITKF_ROOT}/tests/support)
 # -O1 and frame pointers: the usual libFuzzer trade between speed and readable stacks.
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "can_records.hpp"
-#include "link_messages.hpp"
+#include "suit_link_samples.hpp"
 #include "suitkf/protocol/suit_link.hpp"
 #include "suitkf/sensors/bno08x_rvc.hpp"
 #include "suitkf/sensors/suit_can.hpp"
@@ -103,7 +103,7 @@ void link_corpora(const fs::path& root) {
     cobs.add(run);
   }
   Bytes all;
-  for (const protocol::Message& m : fuzz::sample_messages()) {
+  for (const protocol::Message& m : test_support::sample_messages()) {
     const Bytes w = wire_frame(m);
     cobs.add(Bytes(w.begin(), w.end() - 1));
     const Bytes f = cobs_decoded(w);
@@ -112,7 +112,7 @@ void link_corpora(const fs::path& root) {
   }
   stream.add_stream(all);
   // Garbage with and without zeros before a frame, and an over-long run.
-  const Bytes pose = wire_frame(fuzz::pose_message(1, 23));
+  const Bytes pose = wire_frame(test_support::pose_message(1, 23));
   stream.add_stream(
       cat({{0x13, 0x37, 0x00, 0xAA, 0x00, 0x55, 0x01, 0x02}, pose, {0x42, 0x43}, pose}));
   stream.add_stream(cat({Bytes(protocol::kMaxEncodedFrameSize + 3, 0x07), {0x00}, pose}));

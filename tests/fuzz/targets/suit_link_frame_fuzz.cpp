@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "fuzz_check.hpp"
-#include "link_messages.hpp"
+#include "suit_link_samples.hpp"
 #include "suitkf/protocol/suit_link.hpp"
 
 namespace {
@@ -46,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const Status sc = decode_cobs_frame(ConstByteSpan(encoded.data(), c.size), via_cobs);
   FUZZ_CHECK(sc == s);
   if (s != Status::kOk) return 0;
-  FUZZ_CHECK(suitkf::fuzz::same_message(plain, via_cobs));
+  FUZZ_CHECK(suitkf::test_support::same_message(plain, via_cobs));
 
   Bytes wire(kMaxWireFrameSize);
   const EncodeResult e = encode_message(plain, ByteSpan(wire.data(), wire.size()));

@@ -16,13 +16,13 @@
 #include <vector>
 
 #include "fuzz_check.hpp"
-#include "link_messages.hpp"
+#include "suit_link_samples.hpp"
 #include "suitkf/protocol/suit_link.hpp"
 
 namespace {
 
 using namespace suitkf::protocol;
-using suitkf::fuzz::same_message;
+using suitkf::test_support::same_message;
 using Bytes = std::vector<uint8_t>;
 
 struct Expected {
@@ -62,7 +62,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   suitkf::fuzz::ChunkSizes chunks(data[0]);
   Bytes stream(data + 1, data + size);
-  const Message resync = suitkf::fuzz::pose_message(0xC0FFEE, 17);
+  const Message resync = suitkf::test_support::pose_message(0xC0FFEE, 17);
   stream.push_back(kFrameDelimiter);
   {
     Bytes wire(kMaxWireFrameSize);

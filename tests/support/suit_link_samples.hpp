@@ -1,5 +1,6 @@
-// Suit-link helpers shared by the fuzz targets and the seed generator: message equality over the
-// member `type` names, and a set of valid messages (every type, every command code).
+// Suit-link messages shared by the protocol unit tests, the fuzz targets and their seed generator:
+// equality over the member `type` names, and a set of valid messages (every type, every command
+// code, pose frames of 0, 23 and the most segments, with extreme values and zero bytes for COBS).
 #pragma once
 
 #include <cstdint>
@@ -8,7 +9,7 @@
 
 #include "suitkf/protocol/suit_link.hpp"
 
-namespace suitkf::fuzz {
+namespace suitkf::test_support {
 
 inline bool same_message(const protocol::Message& a, const protocol::Message& b) {
   using protocol::MessageType;
@@ -28,23 +29,24 @@ inline bool same_message(const protocol::Message& a, const protocol::Message& b)
   return false;
 }
 
-inline protocol::Message pose_message(uint32_t sequence, uint8_t segments) {
+inline protocol::Message pose_message(uint32_t sequence, uint8_t segments = 23) {
   using namespace protocol;
   Message m;
   m.type = MessageType::kPoseFrame;
-  m.pose.sequence = sequence;
-  m.pose.timestamp_us = 1000000ull * sequence + 4167;
-  m.pose.root_position_mm[0] = -1234;
-  m.pose.root_position_mm[1] = 0;  // zeros exercise COBS blocks
-  m.pose.root_position_mm[2] = 987;
-  m.pose.flags = kPoseRootPositionValid;
-  m.pose.segment_count = segments;
+  PoseFrame& p = m.pose;
+  p.sequence = sequence;
+  p.timestamp_us = 0x0123456789ABCDEFull + sequence;
+  p.root_position_mm[0] = -1234567;
+  p.root_position_mm[1] = 987;
+  p.root_position_mm[2] = INT32_MIN;
+  p.flags = kPoseRootPositionValid;
+  p.segment_count = segments;
   for (uint8_t i = 0; i < segments; ++i) {
-    m.pose.segments[i].q_world_segment_q14[0] = static_cast<int16_t>(kQ14One - 3 * i);
-    m.pose.segments[i].q_world_segment_q14[1] = static_cast<int16_t>(-100 * i);
-    m.pose.segments[i].q_world_segment_q14[2] = 0;
-    m.pose.segments[i].q_world_segment_q14[3] = static_cast<int16_t>(7 * i);
-    m.pose.segments[i].status = static_cast<SegmentStatus>(i % kSegmentStatusCount);
+    p.segments[i].q_world_segment_q14[0] = static_cast<int16_t>(kQ14One - i);
+    p.segments[i].q_world_segment_q14[1] = static_cast<int16_t>(-i * 100);
+    p.segments[i].q_world_segment_q14[2] = (i == 0) ? INT16_MIN : 0;  // zeros exercise COBS
+    p.segments[i].q_world_segment_q14[3] = static_cast<int16_t>(i * 7);
+    p.segments[i].status = static_cast<SegmentStatus>(i % kSegmentStatusCount);
   }
   return m;
 }
@@ -57,7 +59,7 @@ inline std::vector<protocol::Message> sample_messages() {
   hello.hello = {1, 2, 300, 0x0405, {}, 0xDEADBEEF, 23, 240};
   std::memcpy(hello.hello.board_name, "stm32f405", 9);
   all.push_back(hello);
-  all.push_back(pose_message(7, 23));
+  all.push_back(pose_message(7));
   all.push_back(pose_message(8, 0));
   all.push_back(pose_message(9, kMaxSegments));
   Message diag;
@@ -86,4 +88,4 @@ inline std::vector<protocol::Message> sample_messages() {
   return all;
 }
 
-}  // namespace suitkf::fuzz
+}  // namespace suitkf::test_support
