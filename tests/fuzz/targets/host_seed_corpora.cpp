@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "seed_writer.hpp"
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/estimator/topologies/cmu31.hpp"
 #include "suitkf/estimator/topologies/cmu31_joints.hpp"
@@ -24,33 +25,9 @@ namespace fs = std::filesystem;
 using namespace suitkf;
 using Bytes = std::vector<uint8_t>;
 
-bool g_ok = true;
-
-void fail(const std::string& what) {
-  std::fprintf(stderr, "fuzz_host_seed_corpora: %s\n", what.c_str());
-  g_ok = false;
-}
-
-class Corpus {
- public:
-  Corpus(const fs::path& root, const char* target) : dir_(root / target) {
-    std::error_code ec;
-    fs::create_directories(dir_, ec);
-    if (ec) fail("cannot create " + dir_.string() + ": " + ec.message());
-  }
-  void add(const std::string& s) { add(Bytes(s.begin(), s.end())); }
-  void add(const Bytes& b) {
-    if (b.empty()) fail("an empty seed for " + dir_.string());
-    const fs::path p = dir_ / ("seed-" + std::to_string(n_++));
-    std::ofstream f(p, std::ios::binary | std::ios::trunc);
-    f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
-    if (!f) fail("cannot write " + p.string());
-  }
-
- private:
-  fs::path dir_;
-  int n_ = 0;
-};
+using fuzz::Corpus;
+using fuzz::fail;
+using fuzz::g_ok;
 
 std::string crlf(const std::string& s) {
   std::string out;
@@ -200,6 +177,7 @@ void text_corpora(const fs::path& root) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  suitkf::fuzz::g_program = "fuzz_host_seed_corpora";
   if (argc != 2) {
     std::fprintf(stderr, "usage: fuzz_host_seed_corpora OUT_DIR\n");
     return 2;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "can_records.hpp"
+#include "seed_writer.hpp"
 #include "suit_link_samples.hpp"
 #include "suitkf/protocol/suit_link.hpp"
 #include "suitkf/sensors/bno08x_rvc.hpp"
@@ -25,39 +26,9 @@ namespace fs = std::filesystem;
 using namespace suitkf;
 using Bytes = std::vector<uint8_t>;
 
-bool g_ok = true;
-
-void fail(const std::string& what) {
-  std::fprintf(stderr, "fuzz_seed_corpora: %s\n", what.c_str());
-  g_ok = false;
-}
-
-class Corpus {
- public:
-  Corpus(const fs::path& root, const char* target) : dir_(root / target) {
-    std::error_code ec;
-    fs::create_directories(dir_, ec);
-    if (ec) fail("cannot create " + dir_.string() + ": " + ec.message());
-  }
-  void add(const Bytes& b) {
-    const fs::path p = dir_ / ("seed-" + std::to_string(n_++));
-    std::ofstream f(p, std::ios::binary | std::ios::trunc);
-    f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
-    if (!f) fail("cannot write " + p.string());
-  }
-  // Stream targets read byte 0 as the chunking seed: one seed per chunk pattern.
-  void add_stream(const Bytes& b) {
-    for (uint8_t chunk_seed : {0, 1, 77}) {
-      Bytes s = {chunk_seed};
-      s.insert(s.end(), b.begin(), b.end());
-      add(s);
-    }
-  }
-
- private:
-  fs::path dir_;
-  int n_ = 0;
-};
+using fuzz::Corpus;
+using fuzz::fail;
+using fuzz::g_ok;
 
 Bytes cat(std::initializer_list<Bytes> parts) {
   Bytes out;
@@ -238,6 +209,7 @@ void serial_corpora(const fs::path& root) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  suitkf::fuzz::g_program = "fuzz_seed_corpora";
   if (argc != 2) {
     std::fprintf(stderr, "usage: fuzz_seed_corpora OUT_DIR\n");
     return 2;
