@@ -14,6 +14,8 @@ suitkf_add_test(log_export_test SOURCES log_export_test.cpp LIBS suitkf::log LAB
 if(SUITKF_LINUX_DRIVERS)
   suitkf_add_test(link_session_test SOURCES link_session_test.cpp
                   LIBS suitkf::logger suitkf::linux_tcp LABELS unit)
+  suitkf_add_test(suit_logger_test SOURCES suit_logger_test.cpp
+                  LIBS suitkf::logger suitkf::linux_tcp LABELS unit)
 endif()
 suitkf_add_test(sensor_model_test SOURCES sensor_model_test.cpp LIBS suitkf::sim LABELS unit)
 suitkf_add_test(suit_retarget_test SOURCES suit_retarget_test.cpp LIBS suitkf::sim LABELS unit)

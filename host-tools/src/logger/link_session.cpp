@@ -68,6 +68,8 @@ void LinkSession::on_pose(const protocol::PoseFrame& pose, uint64_t now_us) {
     } else if (step > 1) {
       stats_.missed_poses += step - 1;
     }
+  } else {
+    stats_.first_sequence = pose.sequence;
   }
   ++stats_.poses;
   last_pose_ = pose;

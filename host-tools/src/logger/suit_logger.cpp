@@ -67,6 +67,10 @@ SuitResult run_suit_logger(Transport& transport, log::LogWriter* log, uint8_t so
   SuitResult result;
   result.device = transport.describe();
   bool first = true;
+  // The last pose of the previous connection: frames the device made while the host was away
+  // (unplugged, or the logger restarted) are a gap between two connections' sequences.
+  bool have_previous = false;
+  uint32_t previous_sequence = 0;
   while (!stop && result.error.empty()) {
     if (!connect(transport, first, stop, &result.last_open_status)) break;
     first = false;
@@ -86,6 +90,12 @@ SuitResult run_suit_logger(Transport& transport, log::LogWriter* log, uint8_t so
     result.stats = session.stats();
     result.total_poses += session.stats().poses;
     result.total_missed += session.stats().missed_poses;
+    if (session.stats().poses > 0) {
+      const uint32_t step = session.stats().first_sequence - previous_sequence;
+      if (have_previous && step > 1 && step < 0x80000000u) result.total_missed += step - 1;
+      have_previous = true;
+      previous_sequence = session.last_pose().sequence;
+    }
     result.total_bad += session.stats().bad_frames;
     if (!session.log_error().empty()) {
       result.error = session.log_error();

@@ -19,10 +19,11 @@ struct SessionStats {
   uint64_t bytes = 0;
   uint64_t frames = 0;  // good wire frames of any type
   uint64_t poses = 0;
-  uint64_t missed_poses = 0;  // from sequence gaps
-  uint64_t bad_frames = 0;    // CRC, COBS, length errors (logged raw all the same)
-  uint64_t restarts = 0;      // the pose sequence went backwards
-  double rate_hz = 0;         // pose frames per second over the last second
+  uint64_t missed_poses = 0;    // from sequence gaps
+  uint64_t bad_frames = 0;      // CRC, COBS, length errors (logged raw all the same)
+  uint64_t restarts = 0;        // the pose sequence went backwards
+  uint32_t first_sequence = 0;  // of this connection's first pose (valid once poses > 0)
+  double rate_hz = 0;           // pose frames per second over the last second
   // Host receive time minus device timestamp, minus its smallest value so far: how much later
   // than the best case this frame arrived (a lower bound of the true latency's jitter part).
   double latency_excess_ms = 0;
