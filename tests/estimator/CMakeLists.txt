@@ -6,6 +6,9 @@ suitkf_add_test(body_model_test SOURCES body_model_test.cpp LIBS suitkf::estimat
 suitkf_add_test(joint_constraints_test SOURCES joint_constraints_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(estimator_foot_contact_test SOURCES foot_contact_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(fixed_point_test SOURCES fixed_point_test.cpp LIBS suitkf::estimator LABELS unit)
+# The filter's paths of a core without SIMD (Cortex-M), on the host: Eigen not vectorising.
+suitkf_add_test(estimator_no_simd_test SOURCES no_simd_test.cpp LIBS suitkf::estimator LABELS unit)
+target_compile_definitions(estimator_no_simd_test PRIVATE EIGEN_DONT_VECTORIZE)
 if(SUITKF_HOST_TOOLS)
   # These run the filter on real recorded data, read through the host-side loaders.
   suitkf_add_test(skeleton_filter_test SOURCES skeleton_filter_test.cpp

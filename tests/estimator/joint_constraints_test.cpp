@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "suitkf/estimator/fixed_point.hpp"
 #include "suitkf/estimator/rotation_filter.hpp"
 #include "suitkf/estimator/rotation_model.hpp"
 
@@ -194,5 +195,100 @@ TEST(JointConstraints, ForbiddenComponentShrinksWithTheWeightWhileTheAllowedOneS
   EXPECT_LT(previous_forbidden, 0.15 * 0.1);
 }
 
+// rotation_vector (no Jacobian, what the constraint stage checks ranges with) is the w of
+// rotation_vector_with_jacobian, through the series switch and for either sign of q.
+TEST(RotationVector, AloneEqualsTheWOfTheJacobianVersion) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g;
+  for (double angle : {0.0, 1e-5, 1e-3, 2.9e-2, 3.1e-2, 0.1, 0.5, 1.5, 3.0}) {
+    for (double sign : {1.0, -1.0}) {
+      const Vec3<double> axis(g(rng), g(rng), g(rng));
+      const Quat<double> q = sign * axis_angle(axis, angle) * 1.01;
+      EXPECT_EQ(rotation_vector(q), rotation_vector_with_jacobian(q).w) << angle;
+      const Quat<float> qf = q.cast<float>();
+      EXPECT_LT((rotation_vector(qf) - rotation_vector_with_jacobian(qf).w).norm(), 1e-6f);
+      const Quat<Fixed32> qx = q.cast<Fixed32>();
+      const Vec3<Fixed32> a = rotation_vector(qx), b = rotation_vector_with_jacobian(qx).w;
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(a[k].raw(), b[k].raw()) << angle;
+    }
+  }
+}
+
+// The definition apply_joint_constraints implements (METHOD.md 2.4, as it was written before the
+// range checks went through one rotation vector): every enabled row evaluated with its row
+// function at the state the previous one left, applied when active.
+template <class S>
+void reference_joint_constraints(RotationFilter<S>& f, const JointAxes<S>& j,
+                                 const ConstraintWeights<S>& c) {
+  if (c.dof && j.allowed_count == 2) {
+    const ConstraintRow<S> row = two_axis_dof_constraint(f.quaternion(), j.allowed[0], j.allowed[1],
+                                                         j.forbidden[0], c.weight);
+    if (row.error != S(0)) f.constrain(row, c.uncertainty);
+  } else if (c.dof) {
+    for (int k = 0; k < j.forbidden_count; ++k)
+      f.constrain(dof_constraint(f.quaternion(), j.forbidden[k], c.weight), c.uncertainty);
+  }
+  if (c.range && (j.allowed_count < 3 || c.ball_joint_ranges)) {
+    for (int a = 0; a < j.allowed_count; ++a) {
+      const ConstraintRow<S> row =
+          range_constraint(f.quaternion(), j.allowed[a], j.min_angle[a], j.max_angle[a], c.weight);
+      if (row.error > S(0)) f.constrain(row, c.uncertainty);
+    }
+  }
+  if (c.unit_norm) f.constrain(unit_norm_constraint(f.quaternion()), c.unit_norm_uncertainty);
+}
+
+TEST(JointConstraints, ApplyEqualsEvaluatingEveryRowInTurn) {
+  JointSpec hinge;
+  hinge.dof = 1;
+  hinge.axes[0][0] = 1, hinge.axes[0][1] = 0, hinge.axes[0][2] = 0;
+  hinge.min_angle_rad[0] = 0.0f, hinge.max_angle_rad[0] = 2.4f;
+  JointSpec two_axis;
+  two_axis.dof = 2;
+  two_axis.axes[0][0] = 1, two_axis.axes[0][1] = 0, two_axis.axes[0][2] = 0;
+  two_axis.axes[1][0] = 0, two_axis.axes[1][1] = 0, two_axis.axes[1][2] = 1;
+  two_axis.min_angle_rad[0] = -0.3f, two_axis.max_angle_rad[0] = 0.4f;
+  two_axis.min_angle_rad[1] = -0.2f, two_axis.max_angle_rad[1] = 0.2f;
+  JointSpec ball;
+  ball.dof = 3;
+  for (int a = 0; a < 3; ++a) {
+    for (int k = 0; k < 3; ++k) ball.axes[a][k] = a == k ? 1.0f : 0.0f;
+    ball.min_angle_rad[a] = -0.15f;
+    ball.max_angle_rad[a] = 0.3f;
+  }
+  std::mt19937 rng(6);
+  std::normal_distribution<double> g;
+  int active = 0, inactive = 0;
+  for (const JointSpec& spec : {hinge, two_axis, ball}) {
+    const JointAxes<double> axes = joint_axes<double>(spec);
+    ConstraintWeights<double> c;
+    c.ball_joint_ranges = true;
+    c.rate = false;
+    c.uncertainty = 1e-5;
+    c.unit_norm_uncertainty = 1e-2;
+    for (int trial = 0; trial < 200; ++trial) {
+      const Vec3<double> w(0.3 * g(rng), 0.3 * g(rng), 0.3 * g(rng));
+      RotationFilter<double> a, b;
+      a.reset(rotation_increment<double>(w) * (1.0 + 0.01 * g(rng)), 1e-3, 1.0);
+      const RotationNoise<double> noise{1e-7, 1e-2, 0, 0};
+      a.predict(noise, 0.01);  // correlations between q and Omega
+      b = a;
+      const Vec3<double> w0 = rotation_vector(a.quaternion());
+      bool outside = false;
+      for (int k = 0; k < axes.allowed_count; ++k) {
+        const double along = w0.dot(axes.allowed[k]);
+        outside |= along > axes.max_angle[k] || along < axes.min_angle[k];
+      }
+      (outside ? active : inactive) += 1;
+      apply_joint_constraints(a, axes, c);
+      reference_joint_constraints(b, axes, c);
+      EXPECT_LT((a.state() - b.state()).norm(), 1e-12) << "trial " << trial;
+      EXPECT_LT((a.covariance() - b.covariance()).norm(), 1e-12 * b.covariance().norm());
+    }
+  }
+  // Both cases were seen: a range active at the start, and every range satisfied.
+  EXPECT_GT(active, 50);
+  EXPECT_GT(inactive, 50);
+}
 }  // namespace
 }  // namespace suitkf

@@ -187,6 +187,179 @@ TEST(SkeletonFilter, CorruptSamplesAreRejectedAndNeverTouchTheState) {
   }
 }
 
+// The outlier gate, in every scalar the estimator runs in: the two turning segments of
+// truth_frame with the settings a 1-degree sensor gets.
+template <class S>
+FrameInput<S, 4> frame_as(const FrameInput<double, 4>& in) {
+  FrameInput<S, 4> out;
+  for (int i = 0; i < 2; ++i) {
+    out.sensors[i].q_world_sensor = in.sensors[i].q_world_sensor.template cast<S>();
+    out.sensors[i].rate_sensor_rad_s = in.sensors[i].rate_sensor_rad_s.template cast<S>();
+    out.sensors[i].flags = in.sensors[i].flags;
+  }
+  return out;
+}
+
+// The sample of segment 1 turned by `deg` about a fixed oblique axis (a 25-degree spike of the
+// sensor model, or a real jump).
+FrameInput<double, 4> turned(FrameInput<double, 4> in, double deg) {
+  const Vec3<double> axis = Vec3<double>(1, 2, -1).normalized();
+  in.sensors[1].q_world_sensor =
+      multiply(rotation_increment<double>(axis * (deg * 3.14159265358979 / 180)),
+               in.sensors[1].q_world_sensor);
+  return in;
+}
+
+FilterSettings gated_settings() {
+  FilterSettings s = sensor_noise_settings(1.0f);
+  s.rate_hz = 100;
+  return s;
+}
+
+template <class S>
+class SkeletonFilterGate : public ::testing::Test {};
+using Scalars = ::testing::Types<double, float, Fixed32>;
+TYPED_TEST_SUITE(SkeletonFilterGate, Scalars);
+
+TYPED_TEST(SkeletonFilterGate, ASpikeIsRejectedAndLeavesTheStateAsAMissingSample) {
+  using S = TypeParam;
+  TwoSegments body;
+  SkeletonFilter<S, 4> f, twin;
+  ASSERT_EQ(f.configure(&body.model, gated_settings()), Status::kOk);
+  ASSERT_EQ(twin.configure(&body.model, gated_settings()), Status::kOk);
+  for (int k = 0; k < 200; ++k) {
+    f.step(frame_as<S>(truth_frame(k, 100, false)));
+    twin.step(frame_as<S>(truth_frame(k, 100, false)));
+    ASSERT_EQ(f.report(1).status, SampleStatus::kUpdated) << k;
+  }
+  // The sensor model's 25-degree spike; fixed point's covariance comes out several times the
+  // double one's at these small variances (rounding in Q7.24), which widens its gate beyond 25
+  // degrees here: it gets a 35-degree spike.
+  const double spike_deg = kIsFixedPoint<S> ? 35 : 25;
+  FrameInput<S, 4> spike = frame_as<S>(turned(truth_frame(200, 100, false), spike_deg)),
+                   none = spike;
+  none.sensors[1].flags = 0;
+  f.step(spike);
+  twin.step(none);
+  EXPECT_EQ(f.report(1).status, SampleStatus::kRejectedOutlier);
+  EXPECT_EQ(f.report(1).outliers, 1);
+  EXPECT_EQ(f.report(1).stale_frames, 1);
+  EXPECT_EQ(f.report(0).status, SampleStatus::kUpdated);
+  EXPECT_TRUE(f.rotation_filter(1).state() == twin.rotation_filter(1).state());
+  f.step(frame_as<S>(truth_frame(201, 100, false)));
+  EXPECT_EQ(f.report(1).status, SampleStatus::kUpdated);
+  EXPECT_EQ(f.reacquisitions(), 0u);
+  const Quat<double> truth = truth_frame(201, 100, false).sensors[1].q_world_sensor;
+  EXPECT_LT(angle_between_rad(Quat<double>(f.q_world_segment(1).template cast<double>()), truth),
+            2e-3);
+}
+
+TYPED_TEST(SkeletonFilterGate, AStepIsReacquiredWithinTheSetNumberOfFrames) {
+  using S = TypeParam;
+  TwoSegments body;
+  const FilterSettings settings = gated_settings();
+  SkeletonFilter<S, 4> f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  for (int k = 0; k < 200; ++k) f.step(frame_as<S>(truth_frame(k, 100, false)));
+  // From frame 200 on the sensor reads 40 degrees off for good (a real jump, or a re-mount).
+  int rejected = 0, first_accepted = -1;
+  for (int k = 200; k < 260; ++k) {
+    f.step(frame_as<S>(turned(truth_frame(k, 100, false), 40)));
+    if (f.report(1).status == SampleStatus::kRejectedOutlier) ++rejected;
+    if (first_accepted < 0 && f.report(1).status == SampleStatus::kUpdated) first_accepted = k;
+  }
+  // Either the re-acquisition takes it (double, float) or, in fixed point, whose covariance is
+  // coarser at this small uncertainty, the gate has widened enough by then; never later.
+  EXPECT_EQ(rejected, first_accepted - 200);
+  EXPECT_LE(first_accepted, 200 + settings.outlier_reacquire_frames);
+  EXPECT_GE(first_accepted, 201);
+  if (!kIsFixedPoint<S>) EXPECT_EQ(f.reacquisitions(), 1u);
+  EXPECT_EQ(f.report(1).status, SampleStatus::kUpdated);
+  const Quat<double> now = turned(truth_frame(259, 100, false), 40).sensors[1].q_world_sensor;
+  EXPECT_LT(angle_between_rad(Quat<double>(f.q_world_segment(1).template cast<double>()), now),
+            0.01);
+}
+
+TEST(SkeletonFilter, AnOutageLongerThanTheGateAllowsIsReacquired) {
+  TwoSegments body;
+  SkeletonFilter<double, 4> f;
+  ASSERT_EQ(f.configure(&body.model, gated_settings()), Status::kOk);
+  for (int k = 0; k < 200; ++k) f.step(truth_frame(k, 100, false));
+  // 50 frames without segment 1's sample while it moves 20 degrees away from its constant rate.
+  for (int k = 200; k < 250; ++k) {
+    FrameInput<double, 4> in = truth_frame(k, 100, false);
+    in.sensors[1].flags = 0;
+    f.step(in);
+  }
+  f.step(turned(truth_frame(250, 100, false), 20));
+  EXPECT_EQ(f.report(1).status, SampleStatus::kUpdated);
+  EXPECT_EQ(f.report(1).stale_frames, 0);
+}
+
+TEST(SkeletonFilter, WithoutTheGateASpikeIsUsedAsBefore) {
+  TwoSegments body;
+  FilterSettings settings = gated_settings();
+  settings.outlier_gate = 0;
+  SkeletonFilter<double, 4> f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  for (int k = 0; k < 200; ++k) f.step(truth_frame(k, 100, false));
+  f.step(turned(truth_frame(200, 100, false), 25));
+  EXPECT_EQ(f.report(1).status, SampleStatus::kUpdated);
+  EXPECT_EQ(f.report(1).outliers, 0);
+}
+
+// A gate that passes every sample (the shipped uncertainty 0.005 makes it about 45 degrees wide)
+// changes nothing, bit for bit, on the noisy walk: the gate only ever skips a sample.
+TEST(SkeletonFilter, AGateThatPassesEverySampleChangesNothing) {
+  bvh::Clip noisy = walk();
+  edit::add_sensor_noise(&noisy, 1.0, 3);
+  edit::ClipFilterOptions off, on;
+  off.constraints = on.constraints = true;
+  on.settings.outlier_gate = 1000;
+  const edit::ClipRun a = run(noisy, off), b = run(noisy, on);
+  ASSERT_EQ(a.q_world_segment.size(), b.q_world_segment.size());
+  for (size_t i = 0; i < a.q_world_segment.size(); ++i)
+    ASSERT_TRUE(a.q_world_segment[i] == b.q_world_segment[i]) << i;
+}
+
+TEST(SkeletonFilter, SensorNoiseSettingsUseTheNoiseVariance) {
+  const FilterSettings s = sensor_noise_settings(2.0f);
+  const double rad = 2.0 * 3.14159265358979 / 180;
+  EXPECT_NEAR(s.measurement_uncertainty, kNoiseUncertaintyFactor * rad * rad / 4, 1e-9);
+  EXPECT_GT(s.outlier_gate, 0.0f);
+  EXPECT_GT(s.process_noise_speed_rad_s, 0.0f);
+  EXPECT_EQ(sensor_noise_settings(0.0f).measurement_uncertainty, 0.0f);
+  EXPECT_EQ(sensor_noise_settings(0.0f).outlier_gate, 0.0f);
+  FilterSettings bad;
+  bad.outlier_gate = -1;
+  TwoSegments body;
+  SkeletonFilter<double, 4> f;
+  EXPECT_EQ(f.configure(&body.model, bad), Status::kBadArgument);
+}
+
+// The speed-dependent process noise: 1 + (|rate| / speed)^2, capped at 101 (Q7.24 range), and 1
+// without it; in fixed point the same factor without a square root.
+template <class S>
+void expect_speed_factor() {
+  TwoSegments body;
+  FilterSettings settings;
+  SkeletonFilter<S, 4> f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  EXPECT_EQ(double(f.process_noise_factor(Vec3<S>(S(3), S(0), S(0)))), 1.0);
+  settings.process_noise_speed_rad_s = 0.5f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  EXPECT_NEAR(double(f.process_noise_factor(Vec3<S>::Zero())), 1.0, 1e-6);
+  EXPECT_NEAR(double(f.process_noise_factor(Vec3<S>(S(0.6f), S(0), S(0.8f)))), 5.0, 1e-4);
+  EXPECT_NEAR(double(f.process_noise_factor(Vec3<S>(S(100), S(100), S(100)))), 101.0, 1e-4);
+  settings.process_noise_speed_rad_s = -1;
+  EXPECT_EQ(f.configure(&body.model, settings), Status::kBadArgument);
+}
+TEST(SkeletonFilter, SpeedDependentProcessNoiseGrowsWithTheSquaredRateUpToItsCap) {
+  expect_speed_factor<double>();
+  expect_speed_factor<float>();
+  expect_speed_factor<Fixed32>();
+}
+
 TEST(SkeletonFilter, PerSegmentUncertaintyIsAKnobOfThatSegmentOnly) {
   TwoSegments body;
   SkeletonFilter<double, 4> f;

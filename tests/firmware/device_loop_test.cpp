@@ -105,6 +105,11 @@ protocol::Command command(protocol::CommandCode code, uint16_t token) {
   return c;
 }
 
+// Every rejected sample goes to the host as rejected, whatever the reason.
+static_assert(segment_status(SampleStatus::kRejectedOutlier) == protocol::SegmentStatus::kRejected);
+static_assert(segment_status(SampleStatus::kRejectedNonFinite) ==
+              protocol::SegmentStatus::kRejected);
+
 TEST(DeviceLoop, RejectsARateOutsideSixtyToOneThousandHertz) {
   FakeClock clock;
   FakeHostLink link;

@@ -17,6 +17,16 @@ if(TARGET suitkf_firmware_host_run AND TARGET suitkf::logger)
   add_dependencies(linux_board_tcp_test suitkf-linux-board suitkf)
 endif()
 
+# suitkf bench logging, short (2 suits x 3 s at 240 Hz, one logger); alone, like the test above.
+if(TARGET suitkf::logbench)
+  suitkf_add_test(logging_bench_test SOURCES logging_bench_test.cpp LIBS suitkf::logbench
+                  LABELS hil SERIAL)
+  target_compile_definitions(logging_bench_test PRIVATE
+                             SUITKF_LINUX_BOARD="$<TARGET_FILE:suitkf-linux-board>"
+                             SUITKF_CLI="$<TARGET_FILE:suitkf>")
+  add_dependencies(logging_bench_test suitkf-linux-board suitkf)
+endif()
+
 # Rows 1000..2199 of the real recording (12 s at 100 Hz; the nodes loop over them): the whole
 # 12 MB file would take the emulated guest seconds to parse.
 set(hil_rows ${CMAKE_CURRENT_BINARY_DIR}/suit_rows_1000_2199.csv)

@@ -215,5 +215,54 @@ TEST(KalmanFilterAdapter, ZeroUncertaintyReproducesARealClipThroughTheInterface)
   EXPECT_GT(worst, 1e-3);
 }
 
+// Only the "with the sensors' gyro" variant reads the track's rates: without it the rates change
+// nothing, bit for bit; with exact rates and noisy orientations the output is closer to the truth.
+TEST(KalmanFilterAdapter, TheGyroIsFusedOnlyWhenAsked) {
+  const bvh::ParseResult r = bvh::read_file(std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh");
+  ASSERT_TRUE(r.ok());
+  auto model = std::make_unique<BodyModel<kMaxSegments>>();
+  ASSERT_EQ(edit::body_model_from_clip(r.clip, edit::ClipUnits{}, model.get()), Status::kOk);
+  OrientationTrack truth;
+  truth.segment_count = model->count;
+  truth.rate_hz = 120;
+  for (const auto& frame : edit::clip_global_rotations(r.clip))
+    for (const Eigen::Quaterniond& q : frame)
+      truth.q_world.emplace_back(q.w(), q.x(), q.y(), q.z());
+  const int n = truth.segment_count;
+  OrientationTrack noisy = truth;
+  noisy.rate_rad_s.assign(truth.q_world.size(), Vec3<double>::Zero());
+  uint64_t state = 12345;
+  auto uniform = [&state] {  // a small LCG: the test needs noise, not a distribution
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return double(state >> 11) / double(1ull << 53) - 0.5;
+  };
+  for (int f = 0; f < truth.frame_count(); ++f)
+    for (int j = 0; j < n; ++j) {
+      const Vec3<double> e(uniform(), uniform(), uniform());
+      noisy.at(f, j) = multiply(rotation_increment<double>(e * 0.1), truth.at(f, j));
+      if (f > 0) {
+        const Quat<double> d = multiply(conjugate(truth.at(f - 1, j)), truth.at(f, j));
+        noisy.rate_rad_s[noisy.index(f, j)] = log_map(d) * 120.0;
+      }
+    }
+  OrientationTrack no_rates = noisy;
+  no_rates.rate_rad_s.clear();
+  KalmanVariant v;
+  v.settings = sensor_noise_settings(3.0f);
+  v.constraints = false;
+  OrientationTrack a, b, c;
+  ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(noisy, &a), Status::kOk);
+  ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(no_rates, &b), Status::kOk);
+  EXPECT_TRUE(a.q_world == b.q_world);
+  v.gyro = true;
+  ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(noisy, &c), Status::kOk);
+  double without = 0, with = 0;
+  for (size_t i = 0; i < truth.q_world.size(); ++i) {
+    without += std::pow(angle_between_rad(a.q_world[i], truth.q_world[i]), 2);
+    with += std::pow(angle_between_rad(c.q_world[i], truth.q_world[i]), 2);
+  }
+  EXPECT_LT(with, 0.5 * without);
+}
+
 }  // namespace
 }  // namespace suitkf::baselines

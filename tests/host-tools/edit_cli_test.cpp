@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/bvh/bvh_pose.hpp"
@@ -84,12 +85,9 @@ TEST(EditCli, ZeroUncertaintyWritesTheInputBack) {
   EXPECT_LT(worst, 1e-3);
 }
 
-TEST(EditCli, ReportShowsLessJitterThanTheNoisyInput) {
-  const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
-  const CliRun r =
-      run_cli("edit " + in + " -o " + temp_path("report.bvh") + " --noise-deg 2 --seed 1 --report");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::istringstream lines(r.output);
+// The jitter line of --report: (noisy input, filtered).
+std::pair<double, double> reported_jitter(const std::string& output) {
+  std::istringstream lines(output);
   std::string line;
   double noisy = 0, filtered = 0;
   while (std::getline(lines, line)) {
@@ -97,8 +95,28 @@ TEST(EditCli, ReportShowsLessJitterThanTheNoisyInput) {
     std::istringstream numbers(line.substr(line.rfind(')') + 1));
     numbers >> noisy >> filtered;
   }
+  return {noisy, filtered};
+}
+
+TEST(EditCli, ReportShowsLessJitterThanTheNoisyInput) {
+  const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
+  const CliRun r =
+      run_cli("edit " + in + " -o " + temp_path("report.bvh") + " --noise-deg 2 --seed 1 --report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto [noisy, filtered] = reported_jitter(r.output);
   EXPECT_GT(noisy, 0) << r.output;
   EXPECT_LT(filtered, noisy / 2) << r.output;
+}
+
+TEST(EditCli, SensorNoiseTuningSmoothesTheNoisyInputToo) {
+  const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
+  const CliRun r = run_cli("edit " + in + " -o " + temp_path("sensor_noise.bvh") +
+                           " --noise-deg 2 --seed 1 --sensor-noise 2 --report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto [noisy, filtered] = reported_jitter(r.output);
+  EXPECT_GT(noisy, 0) << r.output;
+  EXPECT_LT(filtered, noisy / 2) << r.output;
+  EXPECT_EQ(run_cli("edit " + in + " -o x.bvh --sensor-noise -1").exit_code, 2);
 }
 
 TEST(EditCli, MalformedFileGetsOneLineWithItsLineNumberAndExitCode2) {

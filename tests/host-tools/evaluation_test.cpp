@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "suitkf/baselines/quat_ops.hpp"
 #include "suitkf/evaluation/accuracy_input.hpp"
 #include "suitkf/evaluation/accuracy_metrics.hpp"
 #include "suitkf/evaluation/pareto.hpp"
@@ -133,6 +134,32 @@ TEST_F(RealClip, NoisyInputFromTheSensorModelHasTheNoiseItWasGiven) {
   const bvh::Clip back = clip_from_track(c_.truth, truth, c_.parents);
   const metrics::QuatSeq local = metrics::clip_local_rotations(back);
   EXPECT_LT(metrics::rms_angle_deg(local, c_.truth_local, int(names_.size())), 1e-6);
+}
+
+// The gyro of the sensor model reaches the track as each segment's world-relative rate in its
+// own frame: without noise it is the rotation between consecutive true frames over dt.
+TEST_F(RealClip, TheTrackCarriesTheSensorsGyroInTheSegmentFrame) {
+  sim::SensorModelParams p;
+  p.noise_deg = 0.0;
+  p.quantization_bits = 0;
+  p.gyro = true;
+  p.gyro_noise_rad_s = 0.0;
+  const baselines::OrientationTrack truth = truth_track(c_.truth);
+  const baselines::OrientationTrack t = noisy_track(c_.truth, p, 5);
+  ASSERT_EQ(t.rate_rad_s.size(), t.q_world.size());
+  EXPECT_EQ(baselines::check_track(t), Status::kOk);
+  const double dt = c_.truth.frame_time_s;
+  double worst = 0;
+  for (int f = 1; f < t.frame_count(); ++f)
+    for (int j = 0; j < t.segment_count; ++j) {
+      const Quat<double> d = multiply(conjugate(truth.at(f - 1, j)), truth.at(f, j));
+      const Vec3<double> w = baselines::log_map(d) / dt;
+      worst = std::max(worst, (w - t.rate_rad_s[t.index(f, j)]).norm());
+    }
+  EXPECT_LT(worst, 1e-6);
+  // Without the gyro the track has no rates.
+  p.gyro = false;
+  EXPECT_TRUE(noisy_track(c_.truth, p, 5).rate_rad_s.empty());
 }
 
 }  // namespace

@@ -79,10 +79,11 @@ TEST(SimHost, ABadBoardOrProtocolIsAnInputErrorBeforeAnythingRuns) {
   EXPECT_TRUE(r.bad_input);
   EXPECT_NE(error.find("nonesuch"), std::string::npos);
   o = host_options(1, "sim_host_f");
-  o.board = "linux";  // listed, no runner yet: a runtime failure that says where the hook is
+  o.board = "linux";  // without its program: a runtime failure that names it
+  o.run.elf = "/nonexistent/suitkf-linux-board";
   EXPECT_FALSE(run_simulation(o, &r, &error));
   EXPECT_FALSE(r.bad_input);
-  EXPECT_NE(error.find("board_runner.cpp"), std::string::npos);
+  EXPECT_NE(error.find("suitkf-linux-board"), std::string::npos);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // every node sends a boot-up heartbeat at start and an operational one every --heartbeat-every
 // SYNCs (10 by default: 10 Hz at 100 Hz). Ends when the rows are used up (unless --loop), on
 // SIGTERM or SIGINT, and prints what it did.
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -99,21 +101,25 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
 
   std::vector<hal::CanFrame> frames;
-  uint64_t syncs = 0, sent = 0, failures = 0;
+  uint64_t syncs = 0, sent = 0, failures = 0, downs = 0;
   nodes.heartbeats(static_cast<uint8_t>(suit_can::NodeState::kBootUp), &frames);
   send_all(port, frames, &failures);
   std::fprintf(stderr, "suitkf-can-nodes: %d nodes on %s, %d rows\n", nodes.node_count(),
                o.iface.c_str(), nodes.rows());
-  int code = 0;
+
   while (!g_stop) {
     hal::CanFrame f;
     hal::TimeUs arrival = 0;
     const hal::IoStatus s = port.receive(&f, &arrival, 200);
     if (s == hal::IoStatus::kTimeout) continue;
     if (s == hal::IoStatus::kDisconnected) {
+      // Real nodes outlive their controller's interface going down: wait for it to come back
+      // and answer the SYNCs again (the board's fault tests take vcan0 down and up).
       std::fprintf(stderr, "suitkf-can-nodes: %s went down\n", o.iface.c_str());
-      code = 1;
-      break;
+      ++downs;
+      while (!g_stop && port.reconnect() != hal::IoStatus::kOk) usleep(100000);
+      if (!g_stop) std::fprintf(stderr, "suitkf-can-nodes: %s is back\n", o.iface.c_str());
+      continue;
     }
     suit_can::Message m;
     if (s != hal::IoStatus::kOk || suit_can::decode(f, &m) != sensors::DecodeStatus::kOk ||
@@ -131,8 +137,8 @@ int main(int argc, char** argv) {
   }
   std::fprintf(stderr,
                "suitkf-can-nodes: %llu SYNC answered, %llu orientation frames sent, %llu sends "
-               "failed\n",
+               "failed, the bus went down %llu times\n",
                static_cast<unsigned long long>(syncs), static_cast<unsigned long long>(sent),
-               static_cast<unsigned long long>(failures));
-  return code;
+               static_cast<unsigned long long>(failures), static_cast<unsigned long long>(downs));
+  return 0;
 }

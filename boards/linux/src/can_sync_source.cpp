@@ -17,10 +17,13 @@ CanSyncSource::CanSyncSource(hal::CanPort* port, const hal::Clock* clock,
 }
 
 hal::IoStatus CanSyncSource::begin_instant(hal::TimeUs now_us) {
-  // What is still queued answered the previous SYNC after its window closed.
+  // What is still queued answered the previous SYNC after its window closed. Bounded: a node
+  // that floods the bus (a babbling node) would otherwise keep this loop reading for as long as
+  // it babbles and the device loop would miss its instants; what is left stays queued (or the
+  // kernel drops it and says so, kOverflow).
   hal::CanFrame f;
   hal::TimeUs arrival = 0;
-  for (;;) {
+  for (size_t drained = 0; drained < kMaxDrainFrames; ++drained) {
     const hal::IoStatus s = port_->receive(&f, &arrival, 0);
     if (s == hal::IoStatus::kOk) {
       take(f, false, nullptr, 0, nullptr);

@@ -1,9 +1,9 @@
 // suitkf-linux-board: the suit controller's firmware as a Linux process. The device loop of
 // firmware/ runs unchanged, in double, on the suit of boards/common, with the CLOCK_MONOTONIC
 // clock, the sensors and the host link the options choose (board_options.hpp). A new host
-// session (another link speaks, a TCP client connects, or any host after a Stop) configures the
-// loop afresh, so every host gets its hello. SIGTERM or SIGINT stops it cleanly: the queued
-// frames go out, the gadget is removed.
+// session (another link speaks, a TCP client connects, or any host after a Stop) gets its hello;
+// after a Stop the loop is configured afresh, while it runs its frame numbering goes on. SIGTERM or
+// SIGINT stops it cleanly: the queued frames go out, the gadget is removed.
 #include <pthread.h>
 #include <sched.h>
 
@@ -64,7 +64,14 @@ int run(const linux_board::BoardOptions& options) {
   uint32_t sessions = 0;
   while (!g_stop) {
     if (host.link().poll()) {
-      loop.configure(suit, config, ports);  // the new host's hello, a fresh filter
+      // The new host's hello. While the loop runs (the last host vanished without a Stop) the
+      // filter and the frame numbering go on, so the new host counts the frames it missed; after
+      // a Stop, a fresh filter.
+      if (loop.state().running) {
+        loop.resume_for_new_host();
+      } else {
+        loop.configure(suit, config, ports);
+      }
       ++sessions;
       std::fprintf(stderr, "suitkf-linux-board: host session %u on %s\n", sessions,
                    host.link().active() != nullptr ? host.link().active()->name() : "?");

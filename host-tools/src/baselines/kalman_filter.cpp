@@ -29,6 +29,10 @@ Status KalmanFilter::run(const OrientationTrack& in, OrientationTrack* out) cons
     for (int s = 0; s < in.segment_count; ++s) {
       input[f].sensors[s].q_world_sensor = in.at(f, s);
       input[f].sensors[s].flags = in.has(f, s) ? kHasOrientation : 0;
+      if (v_.gyro && !in.rate_rad_s.empty() && in.has(f, s)) {
+        input[f].sensors[s].rate_sensor_rad_s = in.rate_rad_s[in.index(f, s)];
+        input[f].sensors[s].flags |= kHasRate;
+      }
     }
     if (!in.root_position_m.empty()) {
       input[f].root_position_m = in.root_position_m[f];
@@ -48,7 +52,12 @@ Status KalmanFilter::run(const OrientationTrack& in, OrientationTrack* out) cons
         for (int s = 0; s < in.segment_count; ++s)
           input[f].sensors[s].q_world_sensor = run.world(f, s);
         input[f].root_position_m = run.root_position_m[f];
+        for (int s = 0; s < in.segment_count; ++s) input[f].sensors[s].flags = kHasOrientation;
       }
+      // The smoothed motion has no outliers, and its follow pass no sensor noise to gate on.
+      settings.outlier_gate = 0;
+      settings.process_noise_rate = FilterSettings{}.process_noise_rate;
+      settings.process_noise_speed_rad_s = 0;
       settings.measurement_uncertainty = edit::kFollowUncertainty;
       settings.position_uncertainty_m2 = edit::kFollowUncertainty;
       st = edit::run_causal<double>(*model_, settings, constraints, input, {}, &run, {});

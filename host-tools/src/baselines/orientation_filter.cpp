@@ -10,6 +10,7 @@ Status check_track(const OrientationTrack& t) {
   if (!t.present.empty() && t.present.size() != t.q_world.size()) return Status::kBadArgument;
   if (!t.root_position_m.empty() && int(t.root_position_m.size()) != t.frame_count())
     return Status::kBadArgument;
+  if (!t.rate_rad_s.empty() && t.rate_rad_s.size() != t.q_world.size()) return Status::kBadArgument;
   for (const Quat<double>& q : t.q_world)
     if (!q.allFinite()) return Status::kBadArgument;
   return Status::kOk;

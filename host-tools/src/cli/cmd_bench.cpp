@@ -8,6 +8,7 @@
 namespace suitkf::cli {
 
 int run_bench_accuracy(int argc, char** argv);  // cmd_bench_accuracy.cpp
+int run_bench_soak(int argc, char** argv);      // cmd_bench_soak.cpp
 
 int run_bench(int argc, char** argv) {
   if (argc >= 1 && std::strcmp(argv[0], "estimator") == 0)
@@ -16,11 +17,20 @@ int run_bench(int argc, char** argv) {
     return run_bench_accuracy(argc - 1, argv + 1);
   if (argc >= 1 && std::strcmp(argv[0], "firmware") == 0)
     return run_bench_firmware(argc - 1, argv + 1);
+#ifdef SUITKF_HAVE_BENCH_LOGGING
+  if (argc >= 1 && std::strcmp(argv[0], "logging") == 0)
+    return run_bench_logging(argc - 1, argv + 1);
+#endif
+#ifdef SUITKF_HAVE_SOAK
+  if (argc >= 1 && std::strcmp(argv[0], "soak") == 0) return run_bench_soak(argc - 1, argv + 1);
+#endif
   std::fputs(
       "usage: suitkf bench estimator [--json] [--frames N]\n"
       "       suitkf bench accuracy [--json] [--quick] [--out DIR] [--data DIR]\n"
       "       suitkf bench firmware [--json] [--frames N] [--warmup W] [--first-row R] "
-      "[--no-build]\n",
+      "[--no-build]\n"
+      "       suitkf bench soak [--hours H | --seconds S] [--rate HZ] [--seed N] [--json]\n"
+      "       suitkf bench logging [--suits N] [--seconds S] [--rate HZ] [--json]\n",
       stderr);
   return 2;
 }

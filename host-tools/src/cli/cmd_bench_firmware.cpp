@@ -5,7 +5,8 @@
 // images of bench/firmware (our filter as the boards run it: float on the Cortex-M4F of
 // mps2-an386, Fixed32 on the Cortex-M3 of mps2-an385; and the plain dense baseline of
 // host-tools/src/bench, float on the M4F) step frames of the real suit recording under a TCG
-// plugin that counts executed guest instructions (bench/firmware/plugin/insn_count.c).
+// plugin that counts executed guest instructions (bench/firmware/plugin/insn_count.c). The M4F
+// float image also runs without the gyro updates (quaternion + constraints) and without both.
 //
 // Each image runs twice on the same input: once stepping the filter and once only preparing the
 // frames (an empty frame). Both first step W warm-up frames; the difference of the two counts,
@@ -282,7 +283,17 @@ int run_bench_firmware(int argc, char** argv) {
        "mps2-an386",
        mcu + "/bench-cortex-m4f/suitkf-bench-float.elf",
        {"quat-only", "no-constraints"}},
+      // The goal's "with constraints" without the gyro updates.
+      {"mps2-an386_quat_constraints",
+       "Cortex-M4F",
+       "float",
+       "ours: quaternion, joint constraints",
+       "mps2-an386",
+       mcu + "/bench-cortex-m4f/suitkf-bench-float.elf",
+       {"quat-only"}},
   };
+  // Indices of the builds the goals and ratios name.
+  constexpr size_t kGyroConstraints = 0, kFixedM3 = 1, kDense = 2, kQuatConstraints = 4;
   for (Build& b : builds) {
     if (!count_run(b, "step", warmup, frames, blob, work, &b.step, &error) ||
         !count_run(b, "empty", warmup, frames, blob, work, &b.empty, &error)) {
@@ -342,10 +353,17 @@ int run_bench_firmware(int argc, char** argv) {
                   images[i].size.flash, images[i].size.ram, i + 1 < images.size() ? "," : "");
     }
     std::printf(
-        " },\n \"goals\": {\"m4f_instructions_per_frame_at_most\": %.0f, "
-        "\"m4f_met\": %s, \"stm32f405_flash_at_most\": %u, \"stm32f405_ram_at_most\": "
+        " },\n \"ratios\": {\"dense_over_gyro_constraints\": %.2f, "
+        "\"fixed_m3_over_float_m4f\": %.2f},\n",
+        builds[kDense].per_frame / builds[kGyroConstraints].per_frame,
+        builds[kFixedM3].per_frame / builds[kGyroConstraints].per_frame);
+    std::printf(
+        " \"goals\": {\"m4f_instructions_per_frame_at_most\": %.0f, "
+        "\"m4f_met\": %s, \"m4f_quaternion_constraints_met\": %s, "
+        "\"stm32f405_flash_at_most\": %u, \"stm32f405_ram_at_most\": "
         "%u, \"stm32f405_flash_met\": %s, \"stm32f405_ram_met\": %s}\n}\n",
-        kGoalInsnsM4f, builds[0].per_frame <= kGoalInsnsM4f ? "true" : "false", kGoalFlashStm32,
+        kGoalInsnsM4f, builds[kGyroConstraints].per_frame <= kGoalInsnsM4f ? "true" : "false",
+        builds[kQuatConstraints].per_frame <= kGoalInsnsM4f ? "true" : "false", kGoalFlashStm32,
         kGoalRamStm32, stm32.flash <= kGoalFlashStm32 ? "true" : "false",
         stm32.ram <= kGoalRamStm32 ? "true" : "false");
     return 0;
@@ -358,10 +376,10 @@ int run_bench_firmware(int argc, char** argv) {
       "instruction, assumed).\n\n",
       sensors, first + warmup, first + warmup + frames - 1, warmup, frames, kCpuHz / 1e6,
       kCyclesPerInstruction);
-  std::printf("%-22s %-11s %-8s %-40s %14s %16s\n", "build", "core", "scalar", "filter",
+  std::printf("%-28s %-11s %-8s %-38s %14s %16s\n", "build", "core", "scalar", "filter",
               "instr/frame", "frames/s @168MHz");
   for (const Build& b : builds) {
-    std::printf("%-22s %-11s %-8s %-40s %14s %16.0f\n", b.key, b.core, b.scalar, b.filter,
+    std::printf("%-28s %-11s %-8s %-38s %14s %16.0f\n", b.key, b.core, b.scalar, b.filter,
                 grouped(b.per_frame).c_str(), rate(b.per_frame));
   }
   std::printf("\n%-40s %12s %12s\n", "image", "flash (B)", "RAM (B)");
@@ -369,11 +387,19 @@ int run_bench_firmware(int argc, char** argv) {
     std::printf("%-40s %12u %12u\n", s.name.c_str(), s.size.flash, s.size.ram);
   }
   std::printf(
-      "\nGoals: M4F with constraints at most %s instructions per frame: %s (%s);\n"
+      "\nRatios: dense baseline / ours (gyro + constraints) %.2f; M3 Fixed32 / M4F float %.2f.\n",
+      builds[kDense].per_frame / builds[kGyroConstraints].per_frame,
+      builds[kFixedM3].per_frame / builds[kGyroConstraints].per_frame);
+  const auto met = [](double insns) { return insns <= kGoalInsnsM4f ? "met" : "not met"; };
+  std::printf(
+      "\nGoals: M4F with constraints at most %s instructions per frame: gyro + constraints %s "
+      "(%s), quaternion + constraints %s (%s);\n"
       "       stm32f405 at most 128 KiB flash: %s (%u), at most 48 KiB RAM: %s (%u).\n",
-      grouped(kGoalInsnsM4f).c_str(), builds[0].per_frame <= kGoalInsnsM4f ? "met" : "not met",
-      grouped(builds[0].per_frame).c_str(), stm32.flash <= kGoalFlashStm32 ? "met" : "not met",
-      stm32.flash, stm32.ram <= kGoalRamStm32 ? "met" : "not met", stm32.ram);
+      grouped(kGoalInsnsM4f).c_str(), met(builds[kGyroConstraints].per_frame),
+      grouped(builds[kGyroConstraints].per_frame).c_str(), met(builds[kQuatConstraints].per_frame),
+      grouped(builds[kQuatConstraints].per_frame).c_str(),
+      stm32.flash <= kGoalFlashStm32 ? "met" : "not met", stm32.flash,
+      stm32.ram <= kGoalRamStm32 ? "met" : "not met", stm32.ram);
   return 0;
 }
 

@@ -35,6 +35,10 @@ constexpr const char* kEditUsage =
     "                      root position variance, m^2 (default: uncertainty x 0.01 m^2, so\n"
     "                      that uncertainty 0 reproduces the root path too)\n"
     "  --process-noise Q   angular-velocity process noise, (rad/frame)^2 per frame (default 1e-4)\n"
+    "  --sensor-noise D    tune for sensors of D degrees of white noise (their datasheet): the\n"
+    "                      uncertainty from that variance, an outlier gate and a process noise\n"
+    "                      that grows with joint speed (the setting of suitkf bench accuracy);\n"
+    "                      --uncertainty and --process-noise still override it\n"
     "  --noise-deg S       first add seeded Gaussian noise of S degrees to every joint's global\n"
     "                      orientation, as a sensor's (the clean input is then the ground truth)\n"
     "  --seed N            seed of --noise-deg (default 1)\n"
@@ -176,11 +180,12 @@ int run_edit(int argc, char** argv) {
   std::string error;
   const bool show_progress = !args.take_flag("--quiet") && isatty(STDERR_FILENO);
   std::optional<std::string> out_path, uncertainty, position_uncertainty, process_noise, noise_deg,
-      seed, constraints, weight, contact, smoother, transition, at, length;
+      sensor_noise, seed, constraints, weight, contact, smoother, transition, at, length;
   if (!args.take_value("-o", &out_path, &error) ||
       !args.take_value("--uncertainty", &uncertainty, &error) ||
       !args.take_value("--position-uncertainty", &position_uncertainty, &error) ||
       !args.take_value("--process-noise", &process_noise, &error) ||
+      !args.take_value("--sensor-noise", &sensor_noise, &error) ||
       !args.take_value("--noise-deg", &noise_deg, &error) ||
       !args.take_value("--seed", &seed, &error) ||
       !args.take_value("--constraints", &constraints, &error) ||
@@ -200,6 +205,12 @@ int run_edit(int argc, char** argv) {
 
   edit::ClipFilterOptions options;
   double value = 0;
+  if (sensor_noise) {
+    if (!Args::to_double("--sensor-noise", *sensor_noise, &value, &error))
+      return usage_error(error);
+    if (value < 0 || value > 90) return usage_error("--sensor-noise must be 0..90 degrees");
+    options.settings = sensor_noise_settings(float(value), options.settings);
+  }
   if (uncertainty) {
     if (!Args::to_double("--uncertainty", *uncertainty, &value, &error)) return usage_error(error);
     if (value < 0) return usage_error("--uncertainty must be >= 0");

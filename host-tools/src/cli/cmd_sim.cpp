@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "suitkf/log/known_topologies.hpp"
+#include "suitkf/simrun/recording_input.hpp"
 #include "suitkf/simrun/sim_plots.hpp"
 #include "suitkf/simrun/sim_report.hpp"
 #include "suitkf/simrun/simulation.hpp"
@@ -22,10 +23,16 @@ namespace suitkf::cli {
 namespace {
 
 constexpr const char* kSimUsage =
-    "usage: suitkf sim CLIP.bvh --report REPORT.json --out OUT.bvh [options]\n"
+    "usage: suitkf sim CLIP.bvh|SUIT.csv --report REPORT.json --out OUT.bvh [options]\n"
+    "  CLIP.bvh           a mocap clip (the CMU skeleton): its motion is the ground truth\n"
+    "  SUIT.csv           the real suit recording (data/suit): its IMUs' orientations on the\n"
+    "                     suit's segments, no ground truth (raw vs filtered figures only), no\n"
+    "                     added noise unless asked; OUT.bvh in the suit's own skeleton\n"
     "  --board B          mps2-an386 (default: Cortex-M4F float image in QEMU), mps2-an385\n"
-    "                     (Cortex-M3 fixed point in QEMU), host (the same loop built for the\n"
-    "                     host, float; fast), host-fixed; linux (not there yet)\n"
+    "                     (Cortex-M3 fixed point in QEMU), stm32f405 (its image in QEMU's\n"
+    "                     netduinoplus2), host (the same loop built for the\n"
+    "                     host, float; fast), host-fixed; linux (suitkf-linux-board on this\n"
+    "                     host, double, in real time, sensors and host link over TCP)\n"
     "  --protocol xbus    the sensors' protocol (Xbus MTData2, one message per sensor)\n"
     "  --transport uart   the sensor bus\n"
     "  --sensor-model F   a sensor-model file (data/sim/*.model: 'name = value', [Segment])\n"
@@ -37,12 +44,16 @@ constexpr const char* kSimUsage =
     "  --log OUT.skflog   the controller's pose frames (default: OUT with .skflog)\n"
     "  --plot DIR         SVG plots of --joints (default LeftLeg,RightForeArm): raw, filtered,\n"
     "                     truth\n"
-    "  --elf IMAGE        the board's image (default: BUILD/mcu/board-B/suitkf-B.elf)\n"
+    "  --elf IMAGE        the board's image (default: BUILD/mcu/board-B/suitkf-B.elf; linux:\n"
+    "                     the suitkf-linux-board beside this program)\n"
+    "  --priority P       linux: run the board's loop SCHED_FIFO at P (needs CAP_SYS_NICE)\n"
     "  --qemu PATH        qemu-system-arm\n"
     "  --timeout-s S      give up on QEMU after S seconds (default 600)\n"
     "  --uncertainty U    SetUncertainty(all segments) on the device before Start\n"
     "  --weight W         SetConstraintWeight(all segments) on the device before Start\n"
-    "  --first-frame N    the first clip frame simulated (default 1: CMU frame 0 is a T-pose)\n"
+    "  --first-frame N    the first clip frame simulated (default 1: CMU frame 0 is a T-pose;\n"
+    "                     SUIT.csv: the first row, default 0)\n"
+    "  --frames N         SUIT.csv: the rows simulated (default: to the end)\n"
     "The firmware runs at the boards' rate (100 Hz): the clip is resampled to it and the output\n"
     "back to the clip's frames. OUT.bvh has the clip's skeleton and frame count.\n";
 
@@ -91,10 +102,10 @@ struct Parsed {
   std::vector<std::pair<std::string, std::string>> sensor_params;  // in order
 };
 
-const char* const kOptions[] = {"--board",     "--protocol",    "--transport", "--sensor-model",
-                                "--seed",      "--report",      "--out",       "--log",
-                                "--plot",      "--joints",      "--elf",       "--qemu",
-                                "--timeout-s", "--uncertainty", "--weight",    "--first-frame"};
+const char* const kOptions[] = {
+    "--board",     "--protocol",    "--transport", "--sensor-model", "--seed",   "--report",
+    "--out",       "--log",         "--plot",      "--joints",       "--elf",    "--qemu",
+    "--timeout-s", "--uncertainty", "--weight",    "--first-frame",  "--frames", "--priority"};
 
 bool parse(int argc, char** argv, Parsed* p, std::string* error) {
   for (int i = 0; i < argc; ++i) {
@@ -134,14 +145,19 @@ std::string replace_extension(const std::string& path, const std::string& ext) {
 int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* joints,
               std::string* error) {
   if (p.positional.size() != 1) {
-    *error = "need one CLIP.bvh";
+    *error = "need one input: CLIP.bvh or SUIT.csv";
     return 2;
   }
   o->input = p.positional[0];
   o->board = option(p, "--board", o->board);
   o->protocol = option(p, "--protocol", o->protocol);
   o->transport = option(p, "--transport", o->transport);
-  o->model = simrun::uniform_sensor_model(*log::find_topology("suit23"), sim::SensorModelParams{});
+  sim::SensorModelParams base;
+  if (simrun::is_suit_recording(o->input)) {
+    base.noise_deg = 0;  // the recording carries its sensors' own noise
+    o->first_frame = 0;
+  }
+  o->model = simrun::uniform_sensor_model(*log::find_topology("suit23"), base);
   const std::string model_file = option(p, "--sensor-model");
   if (!model_file.empty()) {
     std::string text;
@@ -173,6 +189,14 @@ int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* 
     if (!to_number("--first-frame", option(p, "--first-frame"), 0, 1e9, &v, error)) return 2;
     o->first_frame = static_cast<int>(v);
   }
+  if (p.options.count("--frames")) {
+    if (!to_number("--frames", option(p, "--frames"), 3, 1e9, &v, error)) return 2;
+    o->frames = static_cast<int>(v);
+  }
+  if (p.options.count("--priority")) {
+    if (!to_number("--priority", option(p, "--priority"), 1, 99, &v, error)) return 2;
+    o->run.priority = static_cast<int>(v);
+  }
   if (p.options.count("--uncertainty")) {
     if (!to_number("--uncertainty", option(p, "--uncertainty"), 0, 1e6, &v, error)) return 2;
     o->uncertainty = static_cast<float>(v);
@@ -190,6 +214,10 @@ int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* 
   o->run.qemu = option(p, "--qemu", o->run.qemu);
   o->log_path = option(p, "--log", replace_extension(option(p, "--out"), ".skflog"));
   *joints = split(option(p, "--joints", "LeftLeg,RightForeArm"), ',');
+  if (simrun::is_suit_recording(o->input) && !option(p, "--plot").empty()) {
+    *error = "--plot draws the truth beside raw and filtered: it needs a clip, not a recording";
+    return 2;
+  }
   if (option(p, "--report").empty() || option(p, "--out").empty()) {
     *error = "need --report REPORT.json and --out OUT.bvh";
     return 2;
@@ -232,8 +260,9 @@ int run_sim(int argc, char** argv) {
     if (!simrun::write_sim_plots(r, joints, plot_dir, &written, &error)) return fail(error, 2);
     for (const std::string& w : written) std::printf("plot: %s\n", w.c_str());
   }
-  std::printf("wrote %s (the clip's skeleton, %d frames), %s, log %s\n", out.c_str(),
-              r.out_clip.frame_count, report.c_str(), o.log_path.c_str());
+  std::printf("wrote %s (the %s skeleton, %d frames), %s, log %s\n", out.c_str(),
+              r.input.recording ? "suit's" : "clip's", r.out_clip.frame_count, report.c_str(),
+              o.log_path.c_str());
   return 0;
 }
 

@@ -18,6 +18,7 @@ int run_view(int argc, char** argv);
 int run_sim(int argc, char** argv);
 int run_flash(int argc, char** argv);
 int run_bench_firmware(int argc, char** argv);  // "bench firmware", cmd_bench_firmware.cpp
+int run_bench_logging(int argc, char** argv);   // "bench logging", cmd_bench_logging.cpp
 
 // MCU images, shared by `flash` and `bench firmware` (cmd_flash.cpp).
 struct McuImageSize {

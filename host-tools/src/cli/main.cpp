@@ -19,6 +19,8 @@ constexpr const char* kUsage =
     "                          our filter against One Euro, SLERP and Butterworth on real clips\n"
     "  bench firmware [--json] [--frames N]\n"
     "                          instructions per frame of the firmware filter, counted in QEMU\n"
+    "  bench soak [--hours H] [--rate HZ] [--seed N] [--json]\n"
+    "                          the boards' loop for a simulated hour with random faults\n"
     "  log -o LOG [--device SPEC]...\n"
     "                          stream controllers into a crash-safe log\n"
     "  export LOG -o OUT.bvh|OUT.csv\n"

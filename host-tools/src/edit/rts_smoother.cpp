@@ -13,6 +13,7 @@ struct ForwardStep {
   bool initialized = false;
   Vec7d x;
   Mat7d p;
+  double noise_factor = 1;  // on the rate's process noise, in the predict that follows
 };
 
 // The model's prediction from a filtered state: x(-) = f(x(+)), P(-) = F P F^T + Q, and F.
@@ -33,7 +34,7 @@ Prediction predict(const ForwardStep& s, const RotationNoise<double>& noise, dou
   out.x << q, rate;
   out.p = out.f * s.p * out.f.transpose();
   for (int i = 0; i < 4; ++i) out.p(i, i) += noise.process_quat;
-  for (int i = 4; i < 7; ++i) out.p(i, i) += noise.process_rate;
+  for (int i = 4; i < 7; ++i) out.p(i, i) += noise.process_rate * s.noise_factor;
   return out;
 }
 
@@ -88,7 +89,8 @@ Status smooth_sequence(const BodyModel<kMaxSegments>& model, const FilterSetting
           i, frames[t].sensors[i], parent < 0 ? quat_identity<double>() : out->q_world_segment[pi],
           parent < 0 ? Vec3<double>::Zero() : rate_world[pi]);
       forward[t] = ForwardStep{filter->report(i).initialized, filter->rotation_filter(i).state(),
-                               filter->rotation_filter(i).covariance()};
+                               filter->rotation_filter(i).covariance(),
+                               filter->process_noise_factor(filter->rotation_filter(i).rate())};
     }
     smooth_backward(forward, filter->rotation_noise(), dt, &smoothed);
     for (int t = 0; t < frame_count; ++t) {

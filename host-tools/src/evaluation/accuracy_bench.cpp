@@ -74,14 +74,18 @@ double gain_pct(double ours, double theirs) { return 100.0 * (1.0 - ours / their
 void assemble(const std::vector<FilterSetting>& grid, const std::vector<AccuracySums>& sums,
               const AccuracySums& truth, NoiseResult* out, SuitPicks* picks) {
   std::map<Family, Curve> curves;
-  AccuracyFigures ours{}, smoother{}, unconstrained{}, raw{}, authors{};
+  AccuracyFigures ours{}, smoother{}, unconstrained{}, raw{}, authors{}, shipped{}, gyro{};
+  std::string ours_params, shipped_params;
   for (size_t s = 0; s < grid.size(); ++s) {
     const AccuracyFigures f = summarize(sums[s]);
     Curve& c = curves[grid[s].family];
     c.filter = family_name(grid[s].family);
     c.causal = grid[s].family != Family::kButterworth && grid[s].family != Family::kOursSmoother;
     c.points.push_back(GridPoint{grid[s].params, f, int(s)});
-    if (grid[s].family == Family::kOurs && grid[s].is_default) ours = f;
+    if (grid[s].family == Family::kOurs && grid[s].is_default)
+      ours = f, ours_params = grid[s].params;
+    if (grid[s].family == Family::kOursShipped) shipped = f, shipped_params = grid[s].params;
+    if (grid[s].family == Family::kOursGyro && grid[s].is_default) gyro = f;
     if (grid[s].family == Family::kOursSmoother && grid[s].is_default) smoother = f;
     if (grid[s].family == Family::kOursUnconstrained) unconstrained = f;
     if (grid[s].family == Family::kRaw) raw = f;
@@ -102,18 +106,28 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   r.push_back(
       row("One Euro, lowest error on the grid", oe.front.back().params, true, oe.front.back().fig));
   r.push_back(at(sl, ours.jitter_deg_s2, " @ our causal jitter"));
-  r.push_back(row("ours, constraints off", "uncertainty 0.005", true, unconstrained));
-  r.push_back(
-      row("ours, causal (defaults)", "uncertainty 0.005, constraints, contact auto", true, ours));
+  r.push_back(row("ours, constraints off", ours_params, true, unconstrained));
+  r.push_back(row("ours, causal (from the noise)", ours_params + ", constraints, contact auto",
+                  true, ours));
+  const ResultRow oe_shipped = at(oe, shipped.jitter_deg_s2, " @ the shipped defaults' jitter");
+  r.push_back(oe_shipped);
+  r.push_back(row("ours, causal, shipped defaults", shipped_params, true, shipped));
+  // The gyro row: One Euro, SLERP and the Butterworth have no input for a rate.
+  const ResultRow oe_gyro = at(oe, gyro.jitter_deg_s2, " @ our gyro row's jitter");
+  r.push_back(oe_gyro);
+  r.push_back(row("ours, causal, with the sensors' gyro", ours_params + ", gyro", true, gyro));
   const ResultRow oe_offline = at(oe, smoother.jitter_deg_s2, " @ our smoother's jitter");
   r.push_back(oe_offline);
   r.push_back(at(sl, smoother.jitter_deg_s2, " @ our smoother's jitter"));
   r.push_back(at(bw, smoother.jitter_deg_s2, " @ our smoother's jitter"));
   r.push_back(row("Butterworth, lowest error on the grid", bw.front.back().params, false,
                   bw.front.back().fig));
-  r.push_back(row("ours, RTS smoother (defaults)", "uncertainty 0.005, constraints, contact auto",
-                  false, smoother));
+  r.push_back(row("ours, RTS smoother (from the noise)", ours_params, false, smoother));
   out->causal_vs_one_euro_pct = gain_pct(ours.error_deg[kAll], oe_causal.fig.error_deg[kAll]);
+  out->gyro_jitter = gyro.jitter_deg_s2;
+  out->shipped_jitter = shipped.jitter_deg_s2;
+  out->gyro_vs_one_euro_pct = gain_pct(gyro.error_deg[kAll], oe_gyro.fig.error_deg[kAll]);
+  out->shipped_vs_one_euro_pct = gain_pct(shipped.error_deg[kAll], oe_shipped.fig.error_deg[kAll]);
   out->smoother_vs_one_euro_pct =
       gain_pct(smoother.error_deg[kAll], oe_offline.fig.error_deg[kAll]);
   // The DOF goal against every baseline row (not ours, not the truth).
@@ -125,9 +139,10 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   out->smoother_dof_vs_baselines_pct = gain_pct(smoother.dof_deg, lowest);
   for (auto& [family, c] : curves) out->curves.push_back(c);
   if (picks != nullptr) {
-    // Concrete settings for the suit recording: the grid points nearest our jitters.
-    picks->one_euro = grid[nearest_in_jitter(oe.front, ours.jitter_deg_s2)->id];
-    picks->slerp = grid[nearest_in_jitter(sl.front, ours.jitter_deg_s2)->id];
+    // Concrete settings for the suit recording, where ours runs with the shipped defaults: the
+    // grid points nearest their jitter (the Butterworth: nearest our smoother's).
+    picks->one_euro = grid[nearest_in_jitter(oe.front, shipped.jitter_deg_s2)->id];
+    picks->slerp = grid[nearest_in_jitter(sl.front, shipped.jitter_deg_s2)->id];
     picks->butterworth = grid[nearest_in_jitter(bw.front, smoother.jitter_deg_s2)->id];
   }
 }
@@ -145,10 +160,13 @@ bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string*
     report->clips.push_back(name);
     report->frames += clips.back().truth.frame_count;
   }
-  const std::vector<FilterSetting> grid = filter_grid();
   SuitPicks picks;
+  std::vector<FilterSetting> suit_grid;
   bool first = true;
   for (const NoiseLevel& noise : default_noise_levels()) {
+    const std::vector<FilterSetting> grid =
+        filter_grid(noise.params.noise_deg, noise.params.gyro_noise_rad_s);
+    if (first) suit_grid = grid;
     std::vector<AccuracySums> sums;
     AccuracySums truth;
     if (!run_grid(clips, noise, o.seed, grid, &sums, &truth, error)) return false;
@@ -158,7 +176,7 @@ bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string*
     report->noise.push_back(std::move(n));
     first = false;
   }
-  if (!run_suit_accuracy(o.data_dir, grid, picks, o.quick, &report->suit, &report->suit_frames,
+  if (!run_suit_accuracy(o.data_dir, suit_grid, picks, o.quick, &report->suit, &report->suit_frames,
                          error))
     return false;
   report->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

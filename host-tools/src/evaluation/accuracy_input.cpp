@@ -30,6 +30,9 @@ std::vector<NoiseLevel> default_noise_levels() {
     n.params.noise_deg = deg;
     n.params.spike_rate_hz = 0.1;
     n.params.spike_deg = 25.0;
+    // Every filter gets the same orientations; only "ours, with the sensors' gyro" reads the
+    // rates (turning the gyro on changes the random draws, so it is on for all).
+    n.params.gyro = true;
     out.push_back(n);
   }
   return out;
@@ -85,12 +88,17 @@ baselines::OrientationTrack noisy_track(const bvh::Clip& clip, const sim::Sensor
   const sim::SensorStream s =
       sim::simulate_sensors(edit::clip_global_rotations(clip), sites, clip.frame_time_s, p, seed);
   t.present.assign(t.q_world.size(), 1);
+  if (p.gyro) t.rate_rad_s.assign(t.q_world.size(), Vec3<double>::Zero());
   for (int f = 0; f < clip.frame_count; ++f) {
     for (int j = 0; j < t.segment_count; ++j) {
       const sim::SensorReading& r = s.readings[f][j];
       // q_world_segment = q_world_sensor q_sensor_segment: every filter gets segment orientations.
       t.at(f, j) = to_quat(r.q_world_sensor * s.q_sensor_segment[j]);
       t.present[t.index(f, j)] = r.present ? 1 : 0;
+      if (p.gyro) {
+        const Eigen::Vector3d w = s.q_sensor_segment[j].conjugate() * r.rate_sensor_rad_s;
+        t.rate_rad_s[t.index(f, j)] = Vec3<double>(w.x(), w.y(), w.z());
+      }
     }
   }
   return t;

@@ -16,16 +16,29 @@ std::string num(double v, int digits) {
 
 const char* met(bool ok) { return ok ? "met" : "NOT met"; }
 
+// "12.3% below", or "8.0% above (ours worse)" for a negative gain.
+std::string below(double pct) {
+  char buf[64];
+  if (pct >= 0)
+    std::snprintf(buf, sizeof buf, "%.1f%% below", pct);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f%% above (ours worse)", -pct);
+  return buf;
+}
+
 // Fixed colours, so that both noise levels' plots read alike; ours in black and red.
 std::string color_of(const std::string& filter) {
-  const std::pair<const char*, const char*> colors[] = {{"raw input", "#7f7f7f"},
-                                                        {"One Euro, authors' start", "#ff7f0e"},
-                                                        {"One Euro, tuned", "#2ca02c"},
-                                                        {"SLERP smoothing", "#1f77b4"},
-                                                        {"Butterworth filtfilt", "#9467bd"},
-                                                        {"ours, constraints off", "#8c564b"},
-                                                        {"ours, causal", "#000000"},
-                                                        {"ours, RTS smoother", "#d62728"}};
+  const std::pair<const char*, const char*> colors[] = {
+      {"raw input", "#7f7f7f"},
+      {"One Euro, authors' start", "#ff7f0e"},
+      {"One Euro, tuned", "#2ca02c"},
+      {"SLERP smoothing", "#1f77b4"},
+      {"Butterworth filtfilt", "#9467bd"},
+      {"ours, constraints off", "#8c564b"},
+      {"ours, causal", "#000000"},
+      {"ours, causal, shipped defaults", "#bcbd22"},
+      {"ours, causal, with the sensors' gyro", "#17becf"},
+      {"ours, RTS smoother", "#d62728"}};
   for (const auto& [name, color] : colors)
     if (filter == name) return color;
   return "";
@@ -59,18 +72,24 @@ void print_accuracy_text(const AccuracyReport& r, std::FILE* out) {
                    f.error_deg[kSpineHead], f.jitter_deg_s2, f.lag_frames, f.dof_deg,
                    f.range_violation_pct, f.skate_m_s);
     }
-    std::fprintf(out, "goals: causal error %.1f%% below tuned One Euro at equal jitter (30: %s); ",
-                 n.causal_vs_one_euro_pct, met(n.causal_vs_one_euro_pct >= 30));
+    std::fprintf(out, "goals: causal error %s the tuned One Euro at equal jitter (30: %s); ",
+                 below(n.causal_vs_one_euro_pct).c_str(), met(n.causal_vs_one_euro_pct >= 30));
     std::fprintf(out, "smoother %.1f%% below (50: %s); DOF %.1f%% below every baseline (90: %s)\n",
                  n.smoother_vs_one_euro_pct, met(n.smoother_vs_one_euro_pct >= 50),
                  n.dof_vs_baselines_pct, met(n.dof_vs_baselines_pct >= 90));
+    std::fprintf(
+        out,
+        "       with the sensors' gyro (One Euro cannot use it): %s at its jitter (30: %s); "
+        "shipped defaults: %s at theirs\n",
+        below(n.gyro_vs_one_euro_pct).c_str(), met(n.gyro_vs_one_euro_pct >= 30),
+        below(n.shipped_vs_one_euro_pct).c_str());
   }
   std::fprintf(out, "\n== real 16-IMU suit recording, %d frames at 100 Hz (no ground truth)\n",
                r.suit_frames);
-  std::fprintf(out, "%-40s %-28s %9s %8s %7s %9s\n", "filter", "setting", "jitter", "DOF deg",
+  std::fprintf(out, "%-40s %-48s %9s %8s %7s %9s\n", "filter", "setting", "jitter", "DOF deg",
                "range%", "us/frame");
   for (const SuitRow& s : r.suit)
-    std::fprintf(out, "%-40s %-28s %9.0f %8.3f %7.2f %9.2f\n", s.filter.c_str(), s.params.c_str(),
+    std::fprintf(out, "%-40s %-48s %9.0f %8.3f %7.2f %9.2f\n", s.filter.c_str(), s.params.c_str(),
                  s.jitter_deg_s2, s.dof_deg, s.range_violation_pct, s.us_per_frame);
   std::fprintf(out, "\nwhole evaluation: %.1f s\n", r.seconds);
 }
@@ -87,11 +106,15 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
                  "%s{\"noise\": \"%s\", \"causal_jitter_deg_s2\": %s, "
                  "\"smoother_jitter_deg_s2\": %s, \"causal_vs_one_euro_pct\": %s, "
                  "\"smoother_vs_one_euro_pct\": %s, \"dof_vs_baselines_pct\": %s, "
-                 "\"smoother_dof_vs_baselines_pct\": %s, \"rows\": [",
+                 "\"smoother_dof_vs_baselines_pct\": %s, \"gyro_jitter_deg_s2\": %s, "
+                 "\"gyro_vs_one_euro_pct\": %s, \"shipped_jitter_deg_s2\": %s, "
+                 "\"shipped_vs_one_euro_pct\": %s, \"rows\": [",
                  k ? ", " : "", n.noise.c_str(), num(n.causal_jitter, 1).c_str(),
                  num(n.smoother_jitter, 1).c_str(), num(n.causal_vs_one_euro_pct, 2).c_str(),
                  num(n.smoother_vs_one_euro_pct, 2).c_str(), num(n.dof_vs_baselines_pct, 2).c_str(),
-                 num(n.smoother_dof_vs_baselines_pct, 2).c_str());
+                 num(n.smoother_dof_vs_baselines_pct, 2).c_str(), num(n.gyro_jitter, 1).c_str(),
+                 num(n.gyro_vs_one_euro_pct, 2).c_str(), num(n.shipped_jitter, 1).c_str(),
+                 num(n.shipped_vs_one_euro_pct, 2).c_str());
     for (size_t i = 0; i < n.rows.size(); ++i) {
       const ResultRow& row = n.rows[i];
       const AccuracyFigures& f = row.fig;

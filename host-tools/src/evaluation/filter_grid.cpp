@@ -15,24 +15,31 @@ std::string fmt(const char* f, double a, double b = 0) {
   return buf;
 }
 
-constexpr float kDefaultUncertainty = FilterSettings{}.measurement_uncertainty;
-
-FilterSetting ours(Family family, float uncertainty) {
+FilterSetting ours(Family family, const FilterSettings& settings, const std::string& params,
+                   bool is_default) {
   baselines::KalmanVariant v;
-  v.settings.measurement_uncertainty = uncertainty;
+  v.settings = settings;
   // As suitkf edit: the root position variance follows the uncertainty, 0.01 m^2 per unit.
-  v.settings.position_uncertainty_m2 = uncertainty * 0.01f;
+  v.settings.position_uncertainty_m2 = settings.measurement_uncertainty * 0.01f;
   v.constraints = family != Family::kOursUnconstrained;
   v.smoother = family == Family::kOursSmoother;
+  v.gyro = family == Family::kOursGyro;
   const bool contacts = family != Family::kOursUnconstrained;
-  FilterSetting s{family, fmt("uncertainty %g", uncertainty), uncertainty == kDefaultUncertainty,
-                  nullptr};
+  FilterSetting s{family, params, is_default, nullptr};
   s.make = [v, contacts](const BodyModel<kMaxSegments>* model, const edit::ClipContacts& c) {
     baselines::KalmanVariant with = v;
     if (contacts) with.contacts = c;
     return std::make_unique<baselines::KalmanFilter>(model, with, "ours");
   };
   return s;
+}
+
+std::string describe(const FilterSettings& s) {
+  std::string out = fmt("uncertainty %.3g, gate %g", s.measurement_uncertainty, s.outlier_gate);
+  if (s.process_noise_speed_rad_s > 0)
+    out += fmt(", Q %.3g x (1 + (|w| / %g rad/s)^2)", s.process_noise_rate,
+               s.process_noise_speed_rad_s);
+  return out;
 }
 
 }  // namespace
@@ -53,13 +60,21 @@ const char* family_name(Family f) {
       return "ours, constraints off";
     case Family::kOurs:
       return "ours, causal";
+    case Family::kOursShipped:
+      return "ours, causal, shipped defaults";
+    case Family::kOursGyro:
+      return "ours, causal, with the sensors' gyro";
     case Family::kOursSmoother:
       return "ours, RTS smoother";
   }
   return "?";
 }
 
-std::vector<FilterSetting> filter_grid() {
+FilterSetting shipped_setting(Family family) {
+  return ours(family, FilterSettings{}, "shipped defaults: " + describe(FilterSettings{}), false);
+}
+
+std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s) {
   std::vector<FilterSetting> g;
   g.push_back({Family::kRaw, "-", false,
                [](auto*, const auto&) { return std::make_unique<baselines::RawInput>(); }});
@@ -67,7 +82,7 @@ std::vector<FilterSetting> filter_grid() {
   g.push_back({Family::kOneEuroAuthors, "min_cutoff 1 Hz, beta 0", false, [](auto*, const auto&) {
                  return std::make_unique<baselines::OneEuroFilter>(baselines::OneEuroParams{});
                }});
-  for (double fc : {0.1, 0.2, 0.35, 0.5, 1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0})
+  for (double fc : {0.03, 0.05, 0.1, 0.2, 0.35, 0.5, 1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0})
     for (double beta : {0.0, 0.1, 0.3, 1.0, 3.0}) {
       const baselines::OneEuroParams p{fc, beta, 1.0};
       g.push_back(
@@ -81,10 +96,27 @@ std::vector<FilterSetting> filter_grid() {
     g.push_back({Family::kButterworth, fmt("cutoff %g Hz", fc), false, [fc](auto*, const auto&) {
                    return std::make_unique<baselines::ButterworthFilter>(fc);
                  }});
-  g.push_back(ours(Family::kOursUnconstrained, kDefaultUncertainty));
-  for (float u : {0.0005f, 0.001f, 0.002f, kDefaultUncertainty, 0.01f, 0.02f, 0.05f, 0.1f})
-    g.push_back(ours(Family::kOurs, u));
-  for (float u : {0.001f, kDefaultUncertainty, 0.02f}) g.push_back(ours(Family::kOursSmoother, u));
+  // Ours from the sensors' stated noise, the same rule at every noise level.
+  FilterSettings derived = sensor_noise_settings(float(noise_deg));
+  derived.gyro_noise_rad_s = float(gyro_noise_rad_s);
+  const std::string d = "from the noise: " + describe(derived);
+  g.push_back(ours(Family::kOursUnconstrained, derived, d, false));
+  g.push_back(ours(Family::kOurs, derived, d, true));
+  // The sweep for the plot and the front: the uncertainty from a tenth to 30 times the derived.
+  for (float k : {0.1f, 0.3f, 3.0f, 10.0f, 30.0f}) {
+    FilterSettings s = derived;
+    s.measurement_uncertainty *= k;
+    g.push_back(ours(Family::kOurs, s, describe(s), false));
+  }
+  g.push_back(ours(Family::kOursShipped, FilterSettings{},
+                   "shipped defaults: " + describe(FilterSettings{}), false));
+  g.push_back(ours(Family::kOursGyro, derived, d, true));
+  g.push_back(ours(Family::kOursSmoother, derived, d, true));
+  for (float k : {0.3f, 3.0f}) {
+    FilterSettings s = derived;
+    s.measurement_uncertainty *= k;
+    g.push_back(ours(Family::kOursSmoother, s, describe(s), false));
+  }
   return g;
 }
 

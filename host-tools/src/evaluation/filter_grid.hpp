@@ -20,6 +20,8 @@ enum class Family {
   kButterworth,
   kOursUnconstrained,
   kOurs,
+  kOursShipped,
+  kOursGyro,
   kOursSmoother
 };
 const char* family_name(Family f);
@@ -30,10 +32,17 @@ using FilterFactory = std::function<std::unique_ptr<baselines::OrientationFilter
 struct FilterSetting {
   Family family;
   std::string params;
-  bool is_default = false;  // ours: the shipped defaults (the equal-jitter reference)
+  bool is_default = false;  // ours: the noise-derived setting (the equal-jitter reference)
   FilterFactory make;
 };
 
-std::vector<FilterSetting> filter_grid();
+// Every setting for sensors of `noise_deg` white noise and `gyro_noise_rad_s` gyro noise: the
+// baselines' grids do not depend on it; ours is set from it as a user would from a datasheet
+// (sensor_noise_settings), with a sweep of the uncertainty around it for the plot.
+std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s);
+
+// Ours (kOurs, kOursUnconstrained or kOursSmoother) with the shipped defaults (uncertainty
+// 0.005, no gate): the real suit recording's sensors have no stated noise or calibration.
+FilterSetting shipped_setting(Family family);
 
 }  // namespace suitkf::evaluation

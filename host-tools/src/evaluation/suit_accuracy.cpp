@@ -70,11 +70,14 @@ bool run_suit_accuracy(const std::string& data_dir, const std::vector<FilterSett
     }
   std::vector<std::pair<std::string, FilterSetting>> filters;
   for (const FilterSetting& s : grid) {
-    if (s.family == Family::kRaw || s.family == Family::kOneEuroAuthors ||
-        s.family == Family::kOursUnconstrained ||
-        (s.is_default && (s.family == Family::kOurs || s.family == Family::kOursSmoother)))
+    if (s.family == Family::kRaw || s.family == Family::kOneEuroAuthors)
       filters.emplace_back(family_name(s.family), s);
   }
+  // Ours with the shipped defaults: the recording states no sensor noise, and without a
+  // sensor-to-segment calibration its joint angles are far off any noise model (a gate set from
+  // 1 degree rejects most of its samples).
+  for (Family f : {Family::kOursUnconstrained, Family::kOurs, Family::kOursSmoother})
+    filters.emplace_back(family_name(f), shipped_setting(f));
   filters.emplace_back("One Euro (CMU 1 deg pick)", picks.one_euro);
   filters.emplace_back("SLERP smoothing (CMU 1 deg pick)", picks.slerp);
   filters.emplace_back("Butterworth filtfilt (CMU 1 deg pick)", picks.butterworth);

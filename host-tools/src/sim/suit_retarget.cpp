@@ -3,6 +3,9 @@
 #include <cstring>
 
 #include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/estimator/topologies/cmu31.hpp"
+#include "suitkf/estimator/topologies/cmu31_joints.hpp"
+#include "suitkf/estimator/topologies/suit23_joints.hpp"
 
 namespace suitkf::sim {
 namespace {
@@ -49,9 +52,42 @@ const char* cmu_joint_for(const char* segment) {
   return nullptr;
 }
 
+Eigen::Vector3d axis(const JointSpec& j) {
+  return Eigen::Vector3d(j.axes[0][0], j.axes[0][1], j.axes[0][2]).normalized();
+}
+
+bool below(const log::KnownTopology& suit, int segment, int ancestor) {
+  for (int s = segment; s >= 0; s = suit.segments[s].parent) {
+    if (s == ancestor) return true;
+  }
+  return false;
+}
+
+// Per suit segment, the frame change that puts each suit hinge's axis on the CMU joint's.
+std::vector<Eigen::Quaterniond> hinge_frames(const log::KnownTopology& suit) {
+  std::vector<Eigen::Quaterniond> q(suit.count, Eigen::Quaterniond::Identity());
+  for (int s = 0; s < suit.count; ++s) {
+    const JointSpec& hinge = topologies::kSuit23Joints[s];
+    const char* joint = cmu_joint_for(suit.segments[s].name);
+    if (hinge.dof != 1 || joint == nullptr) continue;
+    for (int c = 0; c < topologies::kCmu31Count; ++c) {
+      if (std::strcmp(topologies::kCmu31[c].name, joint) != 0) continue;
+      const JointSpec& cmu = topologies::kCmu31Joints[c];
+      if (cmu.dof != 1) break;
+      const Eigen::Quaterniond r = Eigen::Quaterniond::FromTwoVectors(axis(hinge), axis(cmu));
+      const int parent = suit.segments[s].parent;
+      for (int d = 0; d < suit.count; ++d) {
+        if (parent >= 0 && below(suit, d, parent)) q[d] = r;
+      }
+    }
+  }
+  return q;
+}
+
 }  // namespace
 
-bool retarget_to_suit23(const bvh::Clip& clip, SuitRetarget* out, std::string* error) {
+bool retarget_to_suit23(const bvh::Clip& clip, SuitRetarget* out, std::string* error,
+                        bool align_hinges) {
   SuitRetarget map;
   map.suit = log::find_topology("suit23");
   map.segment_of_clip_joint.assign(clip.joints.size(), -1);
@@ -73,6 +109,9 @@ bool retarget_to_suit23(const bvh::Clip& clip, SuitRetarget* out, std::string* e
       map.segment_of_clip_joint[j] = s;
     }
   }
+  map.q_joint_segment = align_hinges ? hinge_frames(*map.suit)
+                                     : std::vector<Eigen::Quaterniond>(
+                                           map.suit->count, Eigen::Quaterniond::Identity());
   *out = map;
   return true;
 }
@@ -82,7 +121,9 @@ std::vector<std::vector<Eigen::Quaterniond>> suit_truth(const bvh::Clip& clip,
   std::vector<std::vector<Eigen::Quaterniond>> out(clip.frame_count);
   for (int f = 0; f < clip.frame_count; ++f) {
     const std::vector<Eigen::Quaterniond> world = bvh::global_rotations(clip, f);
-    for (int j : map.clip_joint_of_segment) out[f].push_back(world[j]);
+    for (size_t s = 0; s < map.clip_joint_of_segment.size(); ++s) {
+      out[f].push_back(world[map.clip_joint_of_segment[s]] * map.q_joint_segment[s]);
+    }
   }
   return out;
 }
@@ -99,7 +140,7 @@ bvh::Clip suit_to_clip(const bvh::Clip& clip, const SuitRetarget& map,
       const int s = map.segment_of_clip_joint[j];
       const Eigen::Quaterniond parent_world =
           parent < 0 ? Eigen::Quaterniond::Identity() : world[parent];
-      world[j] = s >= 0 ? suit_world[f][s] : parent_world;
+      world[j] = s >= 0 ? suit_world[f][s] * map.q_joint_segment[s].conjugate() : parent_world;
       bvh::set_local_rotation(out, f, j, parent_world.conjugate() * world[j]);
     }
     if (f < static_cast<int>(root_m.size())) {

@@ -14,10 +14,11 @@ endif()
 add_library(suitkf_simrun STATIC
             suit_sensor_model.cpp resample.cpp clip_input.cpp suit_sensors.cpp
             sensor_protocol.cpp host_board.cpp board_runner.cpp link_log.cpp device_motion.cpp
-            sim_figures.cpp simulation.cpp sim_report.cpp sim_plots.cpp)
+            sim_figures.cpp simulation.cpp sim_report.cpp sim_plots.cpp subprocess.cpp
+            sensor_feed.cpp linux_board.cpp recording_input.cpp recording_figures.cpp)
 add_library(suitkf::simrun ALIAS suitkf_simrun)
 target_include_directories(suitkf_simrun PUBLIC ${PROJECT_SOURCE_DIR}/host-tools/include
                                                 ${PROJECT_SOURCE_DIR}/boards/common/include)
 target_link_libraries(suitkf_simrun PUBLIC suitkf::sim suitkf::logger suitkf::log
                       suitkf::evaluation suitkf::metrics suitkf::edit suitkf::plot
-                      suitkf::firmware suitkf::qemu_run)
+                      suitkf::firmware suitkf::qemu_run suitkf::linux_tcp suitkf::io)

@@ -6,7 +6,9 @@
 
 #include "suitkf/boards/suit_definition.hpp"
 #include "suitkf/simrun/host_board.hpp"
+#include "suitkf/simrun/linux_board.hpp"
 #include "suitkf/simrun/qemu_process.hpp"
+#include "suitkf/simrun/subprocess.hpp"
 
 namespace suitkf::simrun {
 namespace {
@@ -71,9 +73,12 @@ const std::vector<BoardInfo>& known_boards() {
   static const std::vector<BoardInfo> boards = {
       {"mps2-an386", BoardKind::kQemu, "mps2-an386", "float"},
       {"mps2-an385", BoardKind::kQemu, "mps2-an385", "fixed"},
+      // The real MCU target's image, on QEMU's board with the same core (its USART driver runs;
+      // QEMU has no model of its CAN and USB peripherals).
+      {"stm32f405", BoardKind::kQemu, "netduinoplus2", "float"},
       {"host", BoardKind::kHost, "", "float"},
       {"host-fixed", BoardKind::kHost, "", "fixed"},
-      {"linux", BoardKind::kLinux, "", "float"},
+      {"linux", BoardKind::kLinux, "", "double"},
   };
   return boards;
 }
@@ -96,16 +101,18 @@ BoardRun run_board(const BoardInfo& board, const BoardRunOptions& options,
     case BoardKind::kHost:
       return run_on_host(board, options, sensor_bytes, host_bytes);
     case BoardKind::kLinux:
-      break;
+      return run_on_linux(board, options, sensor_bytes, host_bytes);
   }
   BoardRun out;
-  out.error = std::string("the ") + board.name +
-              " board has no runner yet (simrun/board_runner.cpp run_board: it takes the sensor "
-              "bytes and the host's bytes and returns the device's link bytes)";
+  out.error = std::string("the ") + board.name + " board has no runner";
   return out;
 }
 
 std::string default_image_path(const std::string& build_dir, const BoardInfo& board) {
+  if (board.kind == BoardKind::kLinux) {
+    const std::string beside = sibling_program("suitkf-linux-board");
+    return beside.empty() ? build_dir + "/bin/suitkf-linux-board" : beside;
+  }
   return build_dir + "/mcu/board-" + board.name + "/suitkf-" + board.name + ".elf";
 }
 

@@ -1,6 +1,7 @@
 #include "suitkf/simrun/device_motion.hpp"
 
 #include "suitkf/edit/clip_filter.hpp"
+#include "suitkf/log/log_export.hpp"
 
 namespace suitkf::simrun {
 
@@ -29,13 +30,14 @@ DeviceMotion device_motion(const log::PoseStream& stream, int frames,
   return out;
 }
 
-OrientationSeq raw_motion(const SuitReadings& readings, const log::KnownTopology& suit) {
+OrientationSeq raw_motion(const SuitReadings& readings, const log::KnownTopology& suit,
+                          const std::vector<bool>& silent) {
   OrientationSeq out;
   std::vector<Eigen::Quaterniond> last(suit.count, Eigen::Quaterniond::Identity());
   for (const std::vector<sim::SensorReading>& frame : readings.frames) {
     for (int s = 0; s < suit.count; ++s) {
       const Segment& seg = suit.segments[s];
-      if (!seg.has_sensor) {
+      if (!seg.has_sensor || (s < static_cast<int>(silent.size()) && silent[s])) {
         last[s] = seg.parent < 0 ? Eigen::Quaterniond::Identity() : last[seg.parent];
       } else if (frame[s].present) {
         const float* m = seg.q_sensor_segment;
@@ -56,6 +58,27 @@ bvh::Clip motion_to_clip(const OrientationSeq& board, const ClipInput& input) {
   }
   return sim::suit_to_clip(input.clip, input.map, per_clip_frame, {},
                            edit::ClipUnits{}.metres_per_unit);
+}
+
+bvh::Clip motion_to_suit_clip(const OrientationSeq& board, const log::KnownTopology& suit,
+                              double rate_hz) {
+  log::PoseStream stream;
+  for (size_t k = 0; k < board.size(); ++k) {
+    log::TimedPose t;
+    t.pose.sequence = static_cast<uint32_t>(k);
+    t.pose.timestamp_us = static_cast<uint64_t>(k * 1e6 / rate_hz);
+    t.pose.segment_count = static_cast<uint8_t>(suit.count);
+    for (int s = 0; s < suit.count; ++s) {
+      const Eigen::Quaterniond& q = board[k][s];
+      int16_t* d = t.pose.segments[s].q_world_segment_q14;
+      d[0] = protocol::to_q14(static_cast<float>(q.w()));
+      d[1] = protocol::to_q14(static_cast<float>(q.x()));
+      d[2] = protocol::to_q14(static_cast<float>(q.y()));
+      d[3] = protocol::to_q14(static_cast<float>(q.z()));
+    }
+    stream.poses.push_back(t);
+  }
+  return log::poses_to_bvh(stream, suit, 1.0 / rate_hz).clip;
 }
 
 }  // namespace suitkf::simrun

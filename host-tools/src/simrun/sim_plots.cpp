@@ -31,6 +31,10 @@ bool write_sim_plots(const SimResult& r, const std::vector<std::string>& joints,
                      const std::string& dir, std::vector<std::string>* written,
                      std::string* error) {
   const ClipInput& in = r.input;
+  if (in.recording) {
+    *error = "--plot draws the truth beside raw and filtered: it needs a clip, not a recording";
+    return false;
+  }
   for (const std::string& joint : joints) {
     const std::vector<double> truth = joint_angle_deg(in.clip, in.map, joint, in.first_frame);
     if (truth.empty()) {

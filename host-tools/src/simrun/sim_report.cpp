@@ -45,20 +45,9 @@ std::string cell(double v, const char* format) {
   return buf;
 }
 
-}  // namespace
-
-std::string report_json(const SimOptions& o, const SimResult& r) {
-  const SimFigures& f = r.figures;
+// The run's identity, its streams and the frames' accounting: the same for a clip and a recording.
+void json_run(const SimOptions& o, const SimResult& r, std::ostringstream& j) {
   const log::PoseStream& s = r.logged.stream;
-  const double ms_per_frame = f.rate_hz > 0 ? 1000.0 / f.rate_hz : 0;
-  std::ostringstream j;
-  j << "{\n  \"input\": " << quoted(o.input) << ",\n  \"board\": " << quoted(o.board)
-    << ",\n  \"protocol\": " << quoted(o.protocol) << ",\n  \"transport\": " << quoted(o.transport)
-    << ",\n  \"seed\": " << o.seed << ",\n  \"log\": " << quoted(o.log_path)
-    << ",\n  \"clip\": {\"frames\": " << r.input.clip.frame_count
-    << ", \"rate_hz\": " << num(r.input.clip_rate_hz)
-    << ", \"first_frame_compared\": " << f.first_frame << ", \"frames_compared\": " << f.frames
-    << "},\n";
   j << "  \"board_rate_hz\": " << num(r.board_rate_hz)
     << ",\n  \"sensor_stream\": {\"frames\": " << r.board_frames
     << ", \"messages\": " << r.sensor_messages << ", \"bytes\": " << r.sensor_bytes
@@ -80,6 +69,71 @@ std::string report_json(const SimOptions& o, const SimResult& r) {
       << ", \"filter_time_max_us\": " << d.filter_time_max_us
       << ", \"link_frames_dropped\": " << d.link_frames_dropped << "},\n";
   }
+}
+
+void json_tail(const SimOptions& o, const SimResult& r, std::ostringstream& j) {
+  j << "  \"wall_s\": " << num(r.board.wall_s)
+    << ",\n  \"sensor_model\": " << quoted(format_suit_sensor_model(o.model)) << "\n}\n";
+}
+
+std::string json_head(const SimOptions& o) {
+  return "{\n  \"input\": " + quoted(o.input) + ",\n  \"board\": " + quoted(o.board) +
+         ",\n  \"protocol\": " + quoted(o.protocol) + ",\n  \"transport\": " + quoted(o.transport) +
+         ",\n  \"seed\": " + std::to_string(o.seed) + ",\n  \"log\": " + quoted(o.log_path) + ",\n";
+}
+
+constexpr const char* kNoTruth =
+    "a suit recording has no ground truth: joint-angle error, lag and foot skate need a clip "
+    "(CLIP.bvh)";
+
+std::string recording_json(const SimOptions& o, const SimResult& r) {
+  const RecordingFigures& f = r.recording_figures;
+  auto two = [](double raw, double filtered) {
+    return "{\"raw\": " + num(raw) + ", \"filtered\": " + num(filtered) + "}";
+  };
+  std::ostringstream j;
+  j << json_head(o) << "  \"recording\": {\"first_row\": " << r.input.first_frame
+    << ", \"rate_hz\": " << num(r.input.clip_rate_hz) << ", \"recorded_segments\": [";
+  const log::KnownTopology& suit = *o.model.suit;
+  std::string silent;
+  int n = 0;
+  for (int s = 0; s < suit.count; ++s) {
+    if (s < static_cast<int>(r.input.recorded.size()) && r.input.recorded[s]) {
+      j << (n++ ? ", " : "") << quoted(suit.segments[s].name);
+    } else if (suit.segments[s].has_sensor) {
+      silent += (silent.empty() ? "" : ", ") + quoted(suit.segments[s].name);
+    }
+  }
+  j << "], \"silent_sensors\": [" << silent << "]},\n";
+  json_run(o, r, j);
+  j << "  \"ground_truth\": false,\n  \"note\": " << quoted(kNoTruth) << ",\n";
+  j << "  \"frames_compared\": " << f.frames << ",\n";
+  j << "  \"jitter_deg_s2\": " << two(f.raw_jitter_deg_s2, f.filtered_jitter_deg_s2) << ",\n";
+  j << "  \"jitter_by_segment\": [";
+  for (size_t i = 0; i < f.segments.size(); ++i) {
+    const RecordedSegmentJitter& e = f.segments[i];
+    j << (i ? ",\n    " : "\n    ") << "{\"segment\": " << quoted(e.segment)
+      << ", \"relative_to\": " << quoted(e.relative_to) << ", \"raw\": " << num(e.raw_deg_s2)
+      << ", \"filtered\": " << num(e.filtered_deg_s2) << "}";
+  }
+  j << "\n  ],\n";
+  j << "  \"dof_violation_deg\": " << two(f.raw_dof_violation_deg, f.filtered_dof_violation_deg)
+    << ",\n";
+  j << "  \"range_violation_pct\": "
+    << two(f.raw_range_violation_pct, f.filtered_range_violation_pct) << ",\n";
+  json_tail(o, r, j);
+  return j.str();
+}
+
+std::string clip_json(const SimOptions& o, const SimResult& r) {
+  const SimFigures& f = r.figures;
+  const double ms_per_frame = f.rate_hz > 0 ? 1000.0 / f.rate_hz : 0;
+  std::ostringstream j;
+  j << json_head(o) << "  \"clip\": {\"frames\": " << r.input.clip.frame_count
+    << ", \"rate_hz\": " << num(r.input.clip_rate_hz)
+    << ", \"first_frame_compared\": " << f.first_frame << ", \"frames_compared\": " << f.frames
+    << "},\n";
+  json_run(o, r, j);
   j << "  \"joint_angle_rms_deg\": {\n    \"definition\": \"rotation of each joint that carries "
        "a sensor relative to its nearest ancestor that carries one (the root: world)\",\n"
     << "    \"all\": {\"raw\": " << num(f.raw_rms_deg)
@@ -103,24 +157,54 @@ std::string report_json(const SimOptions& o, const SimResult& r) {
     << ",\n";
   j << "  \"foot_skate_m_s\": "
     << three(f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s) << ",\n";
-  j << "  \"wall_s\": " << num(r.board.wall_s)
-    << ",\n  \"sensor_model\": " << quoted(format_suit_sensor_model(o.model)) << "\n}\n";
+  json_tail(o, r, j);
   return j.str();
 }
 
-std::string report_table(const SimOptions& o, const SimResult& r) {
-  const SimFigures& f = r.figures;
-  const log::PoseStream& s = r.logged.stream;
-  const double ms = f.rate_hz > 0 ? 1000.0 / f.rate_hz : 0;
-  std::ostringstream t;
-  char line[200];
+std::string table_head(const SimOptions& o, const SimResult& r) {
+  char line[400];
   std::snprintf(line, sizeof line,
                 "%s on %s: %d sensor frames at %.0f Hz (%ld %s messages, %ld bytes) -> %d pose "
                 "frames logged, %llu missed, %d held; %.1f s\n",
                 o.input.c_str(), o.board.c_str(), r.board_frames, r.board_rate_hz,
                 r.sensor_messages, o.protocol.c_str(), r.sensor_bytes, r.frames_received,
-                static_cast<unsigned long long>(s.missed_frames), r.frames_held, r.board.wall_s);
-  t << line;
+                static_cast<unsigned long long>(r.logged.stream.missed_frames), r.frames_held,
+                r.board.wall_s);
+  return line;
+}
+
+std::string recording_table(const SimOptions& o, const SimResult& r) {
+  const RecordingFigures& f = r.recording_figures;
+  std::ostringstream t;
+  char line[200];
+  t << table_head(o, r) << "no ground truth (" << kNoTruth << ")\n";
+  std::snprintf(line, sizeof line, "%-16s %-14s %10s %10s\n", "segment", "relative to", "raw",
+                "filtered");
+  t << "jitter (deg/s^2), " << f.frames << " frames at " << cell(f.rate_hz, "%.0f") << " Hz\n"
+    << line;
+  for (const RecordedSegmentJitter& e : f.segments) {
+    std::snprintf(line, sizeof line, "%-16s %-14s %10.0f %10.0f\n", e.segment.c_str(),
+                  e.relative_to.empty() ? "(world)" : e.relative_to.c_str(), e.raw_deg_s2,
+                  e.filtered_deg_s2);
+    t << line;
+  }
+  auto row = [&](const char* name, double a, double b, const char* format) {
+    std::snprintf(line, sizeof line, "%-31s %10s %10s\n", name, cell(a, format).c_str(),
+                  cell(b, format).c_str());
+    t << line;
+  };
+  row("all recorded segments", f.raw_jitter_deg_s2, f.filtered_jitter_deg_s2, "%.0f");
+  row("DOF violation, hinges (deg)", f.raw_dof_violation_deg, f.filtered_dof_violation_deg, "%.2f");
+  row("range violations (%)", f.raw_range_violation_pct, f.filtered_range_violation_pct, "%.2f");
+  return t.str();
+}
+
+std::string clip_table(const SimOptions& o, const SimResult& r) {
+  const SimFigures& f = r.figures;
+  const double ms = f.rate_hz > 0 ? 1000.0 / f.rate_hz : 0;
+  std::ostringstream t;
+  char line[200];
+  t << table_head(o, r);
   std::snprintf(line, sizeof line, "%-16s %-14s %10s %10s\n", "joint", "relative to", "raw",
                 "filtered");
   t << "joint-angle RMS error (deg) against the clip, frames " << f.first_frame << ".."
@@ -152,6 +236,16 @@ std::string report_table(const SimOptions& o, const SimResult& r) {
   row("foot skate (m/s)", f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s,
       "%.3f");
   return t.str();
+}
+
+}  // namespace
+
+std::string report_json(const SimOptions& o, const SimResult& r) {
+  return r.input.recording ? recording_json(o, r) : clip_json(o, r);
+}
+
+std::string report_table(const SimOptions& o, const SimResult& r) {
+  return r.input.recording ? recording_table(o, r) : clip_table(o, r);
 }
 
 }  // namespace suitkf::simrun

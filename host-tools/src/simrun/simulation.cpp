@@ -2,6 +2,7 @@
 
 #include "suitkf/firmware/end_of_input.hpp"
 #include "suitkf/simrun/device_motion.hpp"
+#include "suitkf/simrun/recording_input.hpp"
 #include "suitkf/simrun/sensor_protocol.hpp"
 #include "suitkf/simrun/suit_sensors.hpp"
 
@@ -33,6 +34,13 @@ bool send_commands(const SimOptions& o, SimLink* link, uint16_t* start_token, st
   return link->send(start, start_token, error);
 }
 
+// A suit recording's sensors without data send nothing (the clips drive every sensor).
+std::vector<bool> silent_sensors(const ClipInput& in) {
+  std::vector<bool> silent(in.recorded.size());
+  for (size_t s = 0; s < silent.size(); ++s) silent[s] = !in.recorded[s];
+  return silent;
+}
+
 std::string describe_run(const SimOptions& o) {
   return "suitkf sim: " + o.input + " on " + o.board + " (" + o.protocol + " over " + o.transport +
          "), seed " + std::to_string(o.seed);
@@ -61,13 +69,20 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
     return false;
   }
   out->board_rate_hz = board_rate_hz(*board);
-  if (!load_clip_input(o.input, out->board_rate_hz, o.first_frame, &out->input, error)) {
-    return false;
-  }
+  const bool loaded =
+      is_suit_recording(o.input)
+          ? load_recording_input(o.input, out->board_rate_hz, o.first_frame, o.frames, &out->input,
+                                 error)
+          : load_clip_input(o.input, out->board_rate_hz, o.first_frame, &out->input, error);
+  if (!loaded) return false;
   out->bad_input = false;
   const ClipInput& in = out->input;
-  const SuitReadings readings =
+  SuitReadings readings =
       simulate_suit_sensors(in.truth_board, out->board_rate_hz, o.model, o.seed);
+  const std::vector<bool> silent = silent_sensors(in);
+  for (std::vector<sim::SensorReading>& frame : readings.frames) {
+    for (size_t s = 0; s < silent.size(); ++s) frame[s].present = frame[s].present && !silent[s];
+  }
   out->board_frames = static_cast<int>(readings.frames.size());
   out->model_dropouts = readings.dropped;
   out->model_spikes = readings.spikes;
@@ -92,6 +107,9 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
   }
   BoardRunOptions run = o.run;
   run.max_frames = static_cast<uint32_t>(out->board_frames) + 1000;
+  run.sensor_frame_ends = bytes.frame_ends;
+  run.rate_hz = out->board_rate_hz;
+  run.frames = static_cast<uint32_t>(out->board_frames);
   out->board = run_board(*board, run, bytes.bytes, link.commands_for_device());
   // The log keeps what the device sent even when its run failed: evidence.
   const bool logged = link.finish(out->board.device_bytes, &out->logged, error);
@@ -115,8 +133,15 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
   const DeviceMotion device = device_motion(out->logged.stream, out->board_frames, *o.model.suit);
   out->frames_received = device.received;
   out->frames_held = device.held;
+  const OrientationSeq raw = raw_motion(readings, *o.model.suit, silent);
+  if (in.recording) {
+    out->out_clip = motion_to_suit_clip(device.world, *o.model.suit, out->board_rate_hz);
+    out->raw_clip = motion_to_suit_clip(raw, *o.model.suit, out->board_rate_hz);
+    return compute_recording_figures(raw, device.world, *o.model.suit, in.recorded,
+                                     out->board_rate_hz, &out->recording_figures, error);
+  }
   out->out_clip = motion_to_clip(device.world, in);
-  out->raw_clip = motion_to_clip(raw_motion(readings, *o.model.suit), in);
+  out->raw_clip = motion_to_clip(raw, in);
   return compute_figures(in.clip, out->raw_clip, out->out_clip, in.map, in.first_frame,
                          &out->figures, error);
 }

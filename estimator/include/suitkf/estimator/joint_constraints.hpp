@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "suitkf/estimator/body_model.hpp"
 #include "suitkf/estimator/rotation_model.hpp"
@@ -209,24 +210,72 @@ ConstraintRow<S> unit_norm_constraint(const Quat<S>& q) {
 
 namespace suitkf {
 
+namespace detail {
+template <class F, class = void>
+struct HasConstrainQuaternion : std::false_type {};
+template <class F>
+struct HasConstrainQuaternion<F, std::void_t<decltype(&F::constrain_quaternion)>> : std::true_type {
+};
+
+// A row on the quaternion alone (zero rate part): through the filter's constrain_quaternion where
+// it has one (RotationFilter: no 7-entry row, no check of its rate part), else as a row.
+template <class S, class Filter>
+void constrain_quaternion_row(Filter& f, const Quat<S>& dE_dq, S error, S variance) {
+  if constexpr (HasConstrainQuaternion<Filter>::value) {
+    f.constrain_quaternion(dE_dq, error, variance);
+  } else {
+    ConstraintRow<S> row;
+    row.error = error;
+    row.jacobian.setZero();
+    row.jacobian.template head<4>() = dE_dq;
+    f.constrain(row, variance);
+  }
+}
+}  // namespace detail
+
 // Applies every enabled constraint of one joint to its segment's filter, one scalar
 // pseudo-measurement at a time, re-linearising at the state each leaves behind. Filter is
-// RotationFilter<S> (anything with quaternion(), rate() and constrain(row, variance)).
+// RotationFilter<S> (anything with quaternion(), rate() and constrain(row, variance); a
+// constrain_quaternion(dE_dq, error, variance) is used where it exists).
+// The range and band checks use the rotation vector alone, computed once per state: inside every
+// range (the common case) no Jacobian is formed, and a constraint that is not active leaves the
+// state, and so the rotation vector, as it was. Same updates as evaluating each row function.
 template <class S, class Filter>
 void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintWeights<S>& c) {
+  Vec3<S> w;
+  bool w_current = false;  // w is the rotation vector of f's quaternion
+  const auto current_w = [&]() -> const Vec3<S>& {
+    if (!w_current) {
+      w = rotation_vector(f.quaternion());
+      w_current = true;
+    }
+    return w;
+  };
+  // The joint-angle rows have no rate part.
+  const auto apply = [&](const ConstraintRow<S>& row, S variance) {
+    detail::constrain_quaternion_row<S>(f, row.jacobian.template head<4>(), row.error, variance);
+    w_current = false;
+  };
   if (c.dof && j.allowed_count == 2) {
-    const ConstraintRow<S> row = two_axis_dof_constraint(f.quaternion(), j.allowed[0], j.allowed[1],
-                                                         j.forbidden[0], c.weight);
-    if (row.error != S(0)) f.constrain(row, c.uncertainty);
+    const Vec3<S>& w0 = current_w();
+    const S off = w0.dot(j.forbidden[0]);
+    const S band = math::abs(w0.dot(j.allowed[0]) * w0.dot(j.allowed[1])) / S(2);
+    if (math::abs(off) > band) {
+      const ConstraintRow<S> row = two_axis_dof_constraint(f.quaternion(), j.allowed[0],
+                                                           j.allowed[1], j.forbidden[0], c.weight);
+      if (row.error != S(0)) apply(row, c.uncertainty);
+    }
   } else if (c.dof) {
     for (int k = 0; k < j.forbidden_count; ++k)
-      f.constrain(dof_constraint(f.quaternion(), j.forbidden[k], c.weight), c.uncertainty);
+      apply(dof_constraint(f.quaternion(), j.forbidden[k], c.weight), c.uncertainty);
   }
   if (c.range && (j.allowed_count < 3 || c.ball_joint_ranges)) {
     for (int a = 0; a < j.allowed_count; ++a) {
+      const S angle = current_w().dot(j.allowed[a]);
+      if (!(angle > j.max_angle[a]) && !(angle < j.min_angle[a])) continue;
       const ConstraintRow<S> row =
           range_constraint(f.quaternion(), j.allowed[a], j.min_angle[a], j.max_angle[a], c.weight);
-      if (row.error > S(0)) f.constrain(row, c.uncertainty);
+      if (row.error > S(0)) apply(row, c.uncertainty);
     }
   }
   if (c.rate) {
@@ -248,7 +297,12 @@ void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintW
       }
     }
   }
-  if (c.unit_norm) f.constrain(unit_norm_constraint(f.quaternion()), c.unit_norm_uncertainty);
+  // E = q^T q - 1, dE/dq = 2 q^T (unit_norm_constraint), a row without rate part.
+  if (c.unit_norm) {
+    const Quat<S> q = f.quaternion();
+    detail::constrain_quaternion_row<S>(f, Quat<S>(S(2) * q), q.squaredNorm() - S(1),
+                                        c.unit_norm_uncertainty);
+  }
 }
 
 }  // namespace suitkf

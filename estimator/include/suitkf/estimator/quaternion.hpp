@@ -29,13 +29,30 @@ Quat<S> conjugate(const Quat<S>& q) {
   return Quat<S>(q[0], -q[1], -q[2], -q[3]);
 }
 
-// Hamilton product a (x) b.
+namespace detail {
 template <class S>
-Quat<S> multiply(const Quat<S>& a, const Quat<S>& b) {
+EIGEN_ALWAYS_INLINE Quat<S> hamilton_product(const Quat<S>& a, const Quat<S>& b) {
   return Quat<S>(a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
                  a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
                  a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
                  a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]);
+}
+template <class S>
+EIGEN_DONT_INLINE Quat<S> hamilton_product_call(const Quat<S>& a, const Quat<S>& b) {
+  return hamilton_product(a, b);
+}
+}  // namespace detail
+
+// Hamilton product a (x) b. Inlined in floating point (16 multiply-adds, less than the call and
+// the returned vector's trip through memory on a Cortex-M); a call in fixed point, where each
+// product is a few dozen instructions and inlining would cost kilobytes of flash.
+template <class S>
+EIGEN_ALWAYS_INLINE Quat<S> multiply(const Quat<S>& a, const Quat<S>& b) {
+  if constexpr (kIsFixedPoint<S>) {
+    return detail::hamilton_product_call(a, b);
+  } else {
+    return detail::hamilton_product(a, b);
+  }
 }
 
 // L(a) with a (x) b = L(a) b.
@@ -58,6 +75,19 @@ Mat4<S> right_matrix(const Quat<S>& b) {
       b[2], -b[3], b[0], b[1],     //
       b[3], b[2], -b[1], b[0];
   return m;
+}
+
+// The entry (i, k) of R(b) as a signed component of b: with i and k compile-time constants (an
+// unrolled loop) it folds to +-b_m, so a product with R(b) needs no matrix in memory.
+template <class S>
+EIGEN_ALWAYS_INLINE S right_matrix_entry(const Quat<S>& b, int i, int k) {
+  constexpr int kIndex[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+  constexpr bool kNegative[4][4] = {{false, true, true, true},
+                                    {false, false, false, true},
+                                    {false, true, false, false},
+                                    {false, false, true, false}};
+  const S v = b[kIndex[i][k]];
+  return kNegative[i][k] ? S(-v) : v;
 }
 
 template <class S>

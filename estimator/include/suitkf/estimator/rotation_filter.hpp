@@ -19,13 +19,17 @@ struct RotationNoise {
   S measurement_rate;  // gyro variance, (rad/s)^2
 };
 
-// The filter stores its 7 states in kLanes lanes: 8 for floating point, so that every column of
-// the covariance is a whole number of SIMD packets (the pad state is identically zero: no
-// process noise, no measurement, no correlation), and exactly 7 for fixed point.
+// The filter stores its 7 states in kLanes lanes: 8 for floating point with SIMD, so that every
+// column of the covariance is a whole number of SIMD packets (the pad state is identically zero:
+// no process noise, no measurement, no correlation), and exactly 7 otherwise (fixed point, and
+// float on a core without SIMD, where a pad lane would only cost).
 template <class S>
 class RotationFilter {
  public:
-  static constexpr int kLanes = kIsFixedPoint<S> ? 7 : 8;
+  static constexpr int kLanes = kWholeColumnUpdates<S> ? 8 : 7;
+  // Without SIMD the covariance is held as its upper triangle (scalar_update_upper): the entries
+  // below the diagonal are stale, covariance() returns the symmetric matrix.
+  static constexpr bool kUpperStorage = !kWholeColumnUpdates<S>;
   using State = Eigen::Matrix<S, kLanes, 1>;
   using Covariance = Eigen::Matrix<S, kLanes, kLanes>;
 
@@ -44,28 +48,20 @@ class RotationFilter {
   void predict(const RotationNoise<S>& noise, S dt) {
     clamp_rate(dt);
     const Quat<S> q = quaternion();
-    const RotationStep<S> step = rotation_step(q, rate(), dt);
-    const Mat4<S>& a = step.a;
-    const Mat43<S>& b = step.b;
-    const Mat4<S> pqq = P_.template topLeftCorner<4, 4>();
-    const Mat43<S> pqw = P_.template block<4, 3>(0, 4);
-    const Mat3<S> pww = P_.template block<3, 3>(4, 4);
-    const Mat43<S> t2 = a * pqw + b * pww;
-    const Mat4<S> t1 = a * pqq + b * pqw.transpose();
-    Mat4<S> nqq = t1 * a.transpose() + t2 * b.transpose();
-    for (int j = 0; j < 4; ++j) {
-      for (int i = 0; i < j; ++i) {
-        const S v = (nqq(i, j) + nqq(j, i)) / S(2);
-        nqq(i, j) = v;
-        nqq(j, i) = v;
-      }
-      nqq(j, j) += noise.process_quat;
+    if constexpr (kWholeColumnUpdates<S> || kIsFixedPoint<S>) {
+      // Fixed point too: the entry-by-entry form unrolled would cost tens of kilobytes of flash
+      // in fixed-point products. Its upper-triangle covariance is mirrored first.
+      if constexpr (kUpperStorage) P_ = upper_to_symmetric(P_);
+      const RotationStep<S> step = rotation_step(q, rate(), dt);
+      predict_covariance_by_blocks(step.a, step.b, noise);
+      x_.template head<4>() = multiply(q, step.w);
+    } else {
+      Quat<S> w;
+      Mat43<S> b;
+      rotation_increment_and_b(q, rate(), dt, &w, &b);
+      predict_covariance_by_entries(w, b, noise);
+      x_.template head<4>() = multiply(q, w);
     }
-    P_.template topLeftCorner<4, 4>() = nqq;
-    P_.template block<4, 3>(0, 4) = t2;
-    P_.template block<3, 4>(4, 0) = t2.transpose();
-    for (int i = 4; i < 7; ++i) P_(i, i) += noise.process_rate;
-    x_.template head<4>() = multiply(q, step.w);
   }
 
   // Quaternion measurement z (unit; q_parent_segment) with per-component variance r. The sign of z
@@ -91,11 +87,28 @@ class RotationFilter {
 
   // A constraint as a pseudo-measurement with target 0 (joint_constraints.hpp): the row's error
   // and Jacobian, linearised at the current state, and the variance of the pseudo-measurement.
+  // A row with a zero rate part (every joint-angle and contact row) takes the cheaper update of
+  // the quaternion part alone, with the same result.
   template <class Row>
   void constrain(const Row& row, S variance) {
+    const auto rate_part = row.jacobian.template tail<3>();
+    if (rate_part[0] == S(0) && rate_part[1] == S(0) && rate_part[2] == S(0)) {
+      constrain_quaternion(row.jacobian.template head<4>(), row.error, variance);
+      return;
+    }
     State h = State::Zero();
     h.template head<7>() = row.jacobian;
+    if constexpr (kUpperStorage) P_ = upper_to_symmetric(P_);  // the row update reads all of P
     scalar_update_row(x_, P_, h, S(0) - row.error, variance, 7);
+  }
+
+  // A constraint on the quaternion alone: its error and dE/dq (the row is [dE/dq, 0]).
+  void constrain_quaternion(const Quat<S>& dE_dq, S error, S variance) {
+    if constexpr (kUpperStorage) {
+      scalar_update_head_row_upper(x_, P_, dE_dq, S(0) - error, variance);
+    } else {
+      scalar_update_head_row(x_, P_, dE_dq, S(0) - error, variance, 7);
+    }
   }
 
   // The quaternion back on the unit sphere (after the unit-norm constraint, a guard against what
@@ -105,15 +118,105 @@ class RotationFilter {
   Quat<S> quaternion() const { return x_.template head<4>(); }
   Vec3<S> rate() const { return x_.template segment<3>(4); }
   Vec7<S> state() const { return x_.template head<7>(); }
-  Mat7<S> covariance() const { return P_.template topLeftCorner<7, 7>(); }
+  Mat7<S> covariance() const {
+    if constexpr (kUpperStorage) {
+      return upper_to_symmetric(P_).template topLeftCorner<7, 7>();
+    } else {
+      return P_.template topLeftCorner<7, 7>();
+    }
+  }
 
  private:
+  // P(-) = F P F^T + Q by blocks with Eigen products (SIMD builds, and fixed point).
+  void predict_covariance_by_blocks(const Mat4<S>& a, const Mat43<S>& b,
+                                    const RotationNoise<S>& noise) {
+    const Mat4<S> pqq = P_.template topLeftCorner<4, 4>();
+    const Mat43<S> pqw = P_.template block<4, 3>(0, 4);
+    const Mat3<S> pww = P_.template block<3, 3>(4, 4);
+    const Mat43<S> t2 = a * pqw + b * pww;
+    const Mat4<S> t1 = a * pqq + b * pqw.transpose();
+    Mat4<S> nqq = t1 * a.transpose() + t2 * b.transpose();
+    for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < j; ++i) {
+        const S v = (nqq(i, j) + nqq(j, i)) / S(2);
+        nqq(i, j) = v;
+        nqq(j, i) = v;
+      }
+      nqq(j, j) += noise.process_quat;
+    }
+    P_.template topLeftCorner<4, 4>() = nqq;
+    P_.template block<4, 3>(0, 4) = t2;
+    P_.template block<3, 4>(4, 0) = t2.transpose();
+    for (int i = 4; i < 7; ++i) P_(i, i) += noise.process_rate;
+  }
+
+  // The same entry by entry, for builds without SIMD (where gcc -O2 keeps Eigen's block
+  // temporaries in memory): t1 = A Pqq + B Pqw^T, t2 = A Pqw + B Pww (the new Pqw), and of
+  // t1 A^T + t2 B^T only the upper triangle (266 multiply-adds instead of 308 and the
+  // symmetrisation). A = R(w) is read as signed components of w. P is held as its upper
+  // triangle (kUpperStorage): read there, and only the upper triangle written.
+  void predict_covariance_by_entries(const Quat<S>& w, const Mat43<S>& b,
+                                     const RotationNoise<S>& noise) {
+    const auto a = [&w](int i, int k) { return right_matrix_entry(w, i, k); };
+    const auto p = [this](int i, int j) { return detail::upper_entry(P_, i, j); };
+    S t1[4][4], t2[4][3];
+#pragma GCC unroll 4
+    for (int i = 0; i < 4; ++i) {
+#pragma GCC unroll 4
+      for (int j = 0; j < 4; ++j) {
+        S v = a(i, 0) * P_(0, j);
+#pragma GCC unroll 4
+        for (int k = 1; k < 4; ++k) v += a(i, k) * p(k, j);
+#pragma GCC unroll 3
+        for (int l = 0; l < 3; ++l) v += b(i, l) * P_(j, 4 + l);
+        t1[i][j] = v;
+      }
+#pragma GCC unroll 3
+      for (int c = 0; c < 3; ++c) {
+        S v = a(i, 0) * P_(0, 4 + c);
+#pragma GCC unroll 4
+        for (int k = 1; k < 4; ++k) v += a(i, k) * P_(k, 4 + c);
+#pragma GCC unroll 3
+        for (int l = 0; l < 3; ++l) v += b(i, l) * p(4 + l, 4 + c);
+        t2[i][c] = v;
+      }
+    }
+#pragma GCC unroll 4
+    for (int j = 0; j < 4; ++j) {
+#pragma GCC unroll 4
+      for (int i = 0; i <= j; ++i) {
+        S v = t1[i][0] * a(j, 0);
+#pragma GCC unroll 4
+        for (int k = 1; k < 4; ++k) v += t1[i][k] * a(j, k);
+#pragma GCC unroll 3
+        for (int l = 0; l < 3; ++l) v += t2[i][l] * b(j, l);
+        if (i == j) v += noise.process_quat;
+        P_(i, j) = v;
+      }
+#pragma GCC unroll 3
+      for (int c = 0; c < 3; ++c) P_(j, 4 + c) = t2[j][c];
+    }
+    for (int i = 4; i < 7; ++i) P_(i, i) += noise.process_rate;
+  }
+
   void update_quaternion_components(const Quat<S>& z, S r) {
     const Quat<S> zz = nearest_sign(z, quaternion());
-    for (int i = 0; i < 4; ++i) scalar_update(x_, P_, i, zz[i], r, 7);
+    for (int i = 0; i < 4; ++i) {
+      if constexpr (kUpperStorage) {
+        scalar_update_upper(x_, P_, i, zz[i], r);
+      } else {
+        scalar_update(x_, P_, i, zz[i], r, 7);
+      }
+    }
   }
   void update_rate_components(const Vec3<S>& z, S r) {
-    for (int i = 0; i < 3; ++i) scalar_update(x_, P_, 4 + i, z[i], r, 7);
+    for (int i = 0; i < 3; ++i) {
+      if constexpr (kUpperStorage) {
+        scalar_update_upper(x_, P_, 4 + i, z[i], r);
+      } else {
+        scalar_update(x_, P_, 4 + i, z[i], r, 7);
+      }
+    }
   }
   void clamp_rate(S dt) {
     static constexpr S kMaxStep = S(kMaxRotationPerStepRad);

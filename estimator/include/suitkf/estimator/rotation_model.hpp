@@ -87,9 +87,17 @@ void rotation_increment_and_jacobian(const Vec3<S>& omega, Quat<S>* w, Mat43<S>*
   const IncrementCoefficients<S> k = increment_coefficients(omega);
   *w = Quat<S>(k.half_cos, k.s * omega[0], k.s * omega[1], k.s * omega[2]);
   if (j == nullptr) return;
-  j->row(0) = (-k.s / S(2)) * omega.transpose();
-  j->template bottomRows<3>() = k.d * omega * omega.transpose();
-  for (int i = 0; i < 3; ++i) (*j)(1 + i, i) += k.s;
+  // Entry by entry (no Eigen temporaries for -O2 to keep in memory).
+  const S row0 = -k.s / S(2);
+#pragma GCC unroll 3
+  for (int c = 0; c < 3; ++c) (*j)(0, c) = row0 * omega[c];
+#pragma GCC unroll 3
+  for (int r = 0; r < 3; ++r) {
+    const S d_r = k.d * omega[r];
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) (*j)(1 + r, c) = d_r * omega[c];
+    (*j)(1 + r, r) += k.s;
+  }
 }
 
 // w(Omega), the rotation by Omega (rad per step, segment frame).
@@ -124,13 +132,25 @@ struct RotationStep {
   Mat43<S> b;
 };
 
+// w and B alone (A = R(w) follows from w: right_matrix_entry).
+template <class S>
+void rotation_increment_and_b(const Quat<S>& q, const Vec3<S>& omega, S dt, Quat<S>* w,
+                              Mat43<S>* b) {
+  Mat43<S> jw;
+  rotation_increment_and_jacobian<S>(omega * dt, w, &jw);
+  // B = L(q) (jw dt), column by column: L(q) c = q (x) c.
+#pragma GCC unroll 3
+  for (int c = 0; c < 3; ++c) {
+    const Quat<S> col(jw(0, c) * dt, jw(1, c) * dt, jw(2, c) * dt, jw(3, c) * dt);
+    b->col(c) = multiply(q, col);
+  }
+}
+
 template <class S>
 RotationStep<S> rotation_step(const Quat<S>& q, const Vec3<S>& omega, S dt) {
   RotationStep<S> step;
-  Mat43<S> jw;
-  rotation_increment_and_jacobian<S>(omega * dt, &step.w, &jw);
+  rotation_increment_and_b(q, omega, dt, &step.w, &step.b);
   step.a = right_matrix(step.w);
-  step.b = left_matrix(q) * (jw * dt);
   return step;
 }
 

@@ -37,39 +37,70 @@ S atan2_generic(S y, S x) {
 }
 }  // namespace detail
 
+namespace detail {
+// The terms both functions below share, from one evaluation: the quaternion taken with qw >= 0,
+// h (w = h v) and, with the Jacobian, c and r2 = |q|^2.
 template <class S>
-RotationVector<S> rotation_vector_with_jacobian(const Quat<S>& q_in) {
+struct RotationVectorTerms {
+  bool flip;
+  S qw;
+  Vec3<S> v;
+  S h;
+  S c;
+  S r2;
+};
+
+template <class S, bool kWithJacobian>
+EIGEN_ALWAYS_INLINE RotationVectorTerms<S> rotation_vector_terms(const Quat<S>& q_in) {
   static constexpr S kTwo = S(2);
   // Series below this |v|: 1e-3 in double, 3e-2 in float, 0.1 in fixed point (where the closed
   // form's cancellation would cost more than the series' truncation, n^4/qw^5 terms dropped).
   static constexpr S kSeriesBelow = S(kIsFixedPoint<S>           ? 0.1
                                       : std::is_same_v<S, float> ? 3e-2
                                                                  : 1e-3);
-  const bool flip = q_in[0] < S(0);
-  const Quat<S> q = flip ? Quat<S>(-q_in) : q_in;
-  const S qw = q[0];
-  const Vec3<S> v = q.template tail<3>();
-  const S n2 = v.squaredNorm();
-  const S r2 = n2 + qw * qw;
-  S h, c;
+  RotationVectorTerms<S> t;
+  t.flip = q_in[0] < S(0);
+  t.qw = t.flip ? S(-q_in[0]) : q_in[0];
+  t.v = t.flip ? Vec3<S>(-q_in.template tail<3>()) : Vec3<S>(q_in.template tail<3>());
+  const S qw = t.qw;
+  const S n2 = t.v.squaredNorm();
+  t.c = S(0);
+  t.r2 = S(0);
   if (n2 < kSeriesBelow * kSeriesBelow) {
     const S iw = S(1) / qw;
     const S iw2 = iw * iw, iw3 = iw2 * iw, iw5 = iw3 * iw2;
     static constexpr S k23 = S(2.0 / 3), k25 = S(2.0 / 5), k43 = S(4.0 / 3), k85 = S(8.0 / 5);
-    h = kTwo * iw - k23 * n2 * iw3 + k25 * n2 * n2 * iw5;
-    c = -k43 * iw3 + k85 * n2 * iw5;
+    t.h = kTwo * iw - k23 * n2 * iw3 + k25 * n2 * n2 * iw5;
+    if constexpr (kWithJacobian) t.c = -k43 * iw3 + k85 * n2 * iw5;
   } else {
     const S n = math::sqrt(n2);
     const S angle = detail::atan2_generic(n, qw);
-    h = kTwo * angle / n;
-    c = kTwo * (qw * n / r2 - angle) / (n2 * n);
+    t.h = kTwo * angle / n;
+    if constexpr (kWithJacobian) t.c = kTwo * (qw * n / (n2 + qw * qw) - angle) / (n2 * n);
   }
+  if constexpr (kWithJacobian) t.r2 = n2 + qw * qw;
+  return t;
+}
+}  // namespace detail
+
+// w(q) alone: what the constraint stage checks its ranges with (no Jacobian, no division
+// beyond h's). Equal to rotation_vector_with_jacobian(q).w.
+template <class S>
+Vec3<S> rotation_vector(const Quat<S>& q) {
+  const detail::RotationVectorTerms<S> t = detail::rotation_vector_terms<S, false>(q);
+  return t.h * t.v;
+}
+
+template <class S>
+RotationVector<S> rotation_vector_with_jacobian(const Quat<S>& q) {
+  static constexpr S kTwo = S(2);
+  const detail::RotationVectorTerms<S> t = detail::rotation_vector_terms<S, true>(q);
   RotationVector<S> out;
-  out.w = h * v;
-  out.dw_dq.col(0) = (-kTwo / r2) * v;
-  out.dw_dq.template rightCols<3>() = c * v * v.transpose();
-  for (int i = 0; i < 3; ++i) out.dw_dq(i, 1 + i) += h;
-  if (flip) out.dw_dq = -out.dw_dq;  // w(q) = w(-q): the chain rule through the flip
+  out.w = t.h * t.v;
+  out.dw_dq.col(0) = (-kTwo / t.r2) * t.v;
+  out.dw_dq.template rightCols<3>() = t.c * t.v * t.v.transpose();
+  for (int i = 0; i < 3; ++i) out.dw_dq(i, 1 + i) += t.h;
+  if (t.flip) out.dw_dq = -out.dw_dq;  // w(q) = w(-q): the chain rule through the flip
   return out;
 }
 

@@ -18,6 +18,19 @@
 
 namespace suitkf {
 
+// The process noise of sensor_noise_settings, (rad/frame)^2 per frame at rest, its growth with
+// the joint's speed (rad/s), and its outlier gate (a Mahalanobis distance: 5 keeps chance
+// rejections of Gaussian noise below 1e-4). Tuned once on the CMU clips (docs/results.md).
+constexpr float kHumanMotionProcessNoiseRate = 3e-6f;
+constexpr float kHumanMotionSpeedRadS = 0.5f;
+constexpr float kDefaultOutlierGate = 5.0f;
+// The uncertainty is this many times the sensor's variance: the relative measurement also carries
+// the parent's estimation error, and the constant angular velocity model leaves the motion's
+// acceleration out. Measured on the CMU clips (suitkf bench accuracy, 1 and 3 deg): with the bare
+// variance and a constant process noise the filter is 22 to 24 % worse than a tuned One Euro at
+// equal jitter (docs/results.md, "Accuracy against the filters people use").
+constexpr float kNoiseUncertaintyFactor = 10.0f;
+
 // The filter's numbers. The noise knobs are per frame, as in the paper (dt = 1 frame), so that a
 // setting means the same smoothing at any suit rate; configure() converts them to the state's
 // SI units (rad/s, m/s) for rate_hz.
@@ -42,7 +55,38 @@ struct FilterSettings {
   float initial_rate_variance = 4.0f;     // (rad/s)^2 at the first sample: 2 rad/s std
   // Samples whose quaternion norm is further than this from 1 are rejected as corrupt.
   float max_norm_error = 0.05f;
+  // Outlier gate (0: off, the filter as before). A sample whose innovation y = z - q(-) has
+  // |y|^2 > gate^2 tr(P_qq(-) + r I4) / 4, a Mahalanobis distance above `gate` with the
+  // innovation covariance taken as isotropic (no inverse, no division), is rejected
+  // (kRejectedOutlier). It needs r to be the sensor's real variance (sensor_noise_settings): the
+  // default motion-resolution uncertainty 0.005 is so wide that the gate passes 45-degree jumps.
+  float outlier_gate = 0.0f;
+  // A segment whose samples have been rejected or missing for this many frames takes the next
+  // sample that fails the gate as a fresh start (re-acquisition after a real fast motion or a
+  // long outage): the gate costs at most this many frames of a genuine step.
+  uint16_t outlier_reacquire_frames = 4;
+  // Speed-dependent process noise (0: off, the rate's process noise is constant). Otherwise each
+  // segment's rate process noise is process_noise_rate (1 + (|Omega| / this)^2), Omega its
+  // estimated rate relative to the parent (rad/s), the factor capped at 101: a still joint (the
+  // spine) is smoothed hard, a swinging limb followed. The cap keeps Q7.24 in range.
+  float process_noise_speed_rad_s = 0.0f;
 };
+
+// Settings for a sensor of the stated white orientation noise (degrees, standard deviation per
+// axis, from its datasheet), for users without ground truth: the measurement uncertainty follows
+// that noise's variance per quaternion component (a rotation error e moves a unit quaternion by
+// e/2: (noise/2)^2, times kNoiseUncertaintyFactor), the outlier gate is on, and the rate's
+// process noise is that of human motion (small at rest, growing with the joint's speed), the same
+// at every noise level.
+// 0 degrees: uncertainty 0 (the input reproduced) and no gate.
+constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings base = {}) {
+  const float noise_rad = noise_deg * 0.017453292519943295f;
+  base.measurement_uncertainty = kNoiseUncertaintyFactor * noise_rad * noise_rad / 4.0f;
+  base.process_noise_rate = kHumanMotionProcessNoiseRate;
+  base.process_noise_speed_rad_s = kHumanMotionSpeedRadS;
+  base.outlier_gate = noise_deg > 0.0f ? kDefaultOutlierGate : 0.0f;
+  return base;
+}
 
 enum SampleFlags : uint8_t { kHasOrientation = 1u << 0, kHasRate = 1u << 1 };
 
@@ -69,12 +113,15 @@ enum class SampleStatus : uint8_t {
   kRejectedNonFinite,  // the sample had NaN/inf: predicted only
   kRejectedNotUnit,    // the sample's norm was far from 1: predicted only
   kNoSensor,           // the segment carries no sensor: predicted only
+  kRejectedOutlier,    // the orientation failed the outlier gate: predicted (and gyro) only
 };
 
+// Six bytes a segment (the 23-segment float filter stays within 8 KiB; docs/results.md).
 struct SegmentReport {
   SampleStatus status = SampleStatus::kStale;
-  uint16_t stale_frames = 0;  // frames since the last accepted sample (saturates)
   bool initialized = false;   // a first sample has been seen
+  uint16_t stale_frames = 0;  // frames since the last accepted sample (saturates)
+  uint16_t outliers = 0;      // samples rejected by the outlier gate since configure (saturates)
 };
 
 // SegmentFilter is the per-segment rotation filter: RotationFilter<S>, or a baseline with the same
@@ -89,7 +136,8 @@ class SkeletonFilter {
     if (model == nullptr) return Status::kBadArgument;
     const Status st = model->validate();
     if (st != Status::kOk) return st;
-    if (!(settings.rate_hz > 0.0f) || !(settings.measurement_uncertainty >= 0.0f))
+    if (!(settings.rate_hz > 0.0f) || !(settings.measurement_uncertainty >= 0.0f) ||
+        !(settings.outlier_gate >= 0.0f) || !(settings.process_noise_speed_rad_s >= 0.0f))
       return Status::kBadArgument;
     model_ = model;
     constraints_ = constraints;
@@ -104,6 +152,15 @@ class SkeletonFilter {
     process_velocity_ = S(settings.process_noise_velocity * rate2);
     position_variance_ = S(settings.position_uncertainty_m2);
     initial_rate_variance_ = S(settings.initial_rate_variance);
+    gate_quarter_ = S(settings.outlier_gate * settings.outlier_gate / 4.0f);
+    gate_on_ = settings.outlier_gate > 0.0f;
+    reacquire_frames_ = settings.outlier_reacquire_frames;
+    speed_on_ = settings.process_noise_speed_rad_s > 0.0f;
+    if (speed_on_) {
+      const float w0 = settings.process_noise_speed_rad_s;
+      inv_speed2_ = S(1.0f / (w0 * w0));
+      max_speed2_ = S(kSpeedCap * kSpeedCap * w0 * w0);
+    }
     noise_ =
         RotationNoise<S>{S(settings.process_noise_quat), S(settings.process_noise_rate * rate2),
                          S(0), S(settings.gyro_noise_rad_s * settings.gyro_noise_rad_s)};
@@ -113,6 +170,7 @@ class SkeletonFilter {
       q_sensor_segment_[i] = normalized(Quat<S>(S(m[0]), S(m[1]), S(m[2]), S(m[3])));
       mounted_identity_[i] = m[0] == 1.0f && m[1] == 0.0f && m[2] == 0.0f && m[3] == 0.0f;
       reports_[i] = SegmentReport{};
+      reacquisitions_ = 0;
       rotation_[i].reset(quat_identity<S>(), S(1), S(settings.initial_rate_variance));
       q_world_[i] = quat_identity<S>();
       rate_world_[i].setZero();
@@ -156,6 +214,8 @@ class SkeletonFilter {
   const TranslationFilter<S>& translation_filter() const { return translation_; }
   Vec3<S> root_position_m() const { return translation_.position(); }
   const SegmentReport& report(int i) const { return reports_[i]; }
+  // Fresh starts of a segment after outlier_reacquire_frames, all segments, since configure.
+  uint32_t reacquisitions() const { return reacquisitions_; }
 
  private:
   void step_translation(const FrameInput<S, N>& in) {
@@ -247,7 +307,15 @@ class SkeletonFilter {
     SegmentFilter& f = rotation_[i];
     SegmentReport& report = reports_[i];
 
-    if (report.initialized) f.predict(noise_, period_s_);
+    if (report.initialized) {
+      if (speed_on_) {
+        RotationNoise<S> noise = noise_;
+        noise.process_rate = noise_.process_rate * process_noise_factor(f.rate());
+        f.predict(noise, period_s_);
+      } else {
+        f.predict(noise_, period_s_);
+      }
+    }
     report.status = check(seg, sample);
     if (report.status == SampleStatus::kUpdated) {
       const Quat<S> q_world_sensor = normalized(sample.q_world_sensor);
@@ -256,23 +324,26 @@ class SkeletonFilter {
       const Quat<S> z =
           is_root ? q_world_segment : multiply(conjugate(q_world_parent), q_world_segment);
       const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
-      if (!report.initialized) {
+      const Gate gate = report.initialized ? gate_check(i, f, z, report) : kPass;
+      if (!report.initialized || gate == kReacquire) {
         f.reset(z, uncertainty_[i], initial_rate_variance_);
+        if (report.initialized) ++reacquisitions_;
         report.initialized = true;
+      } else if (gate == kReject) {
+        // The orientation is an outlier; a gyro sample of the same frame is still used.
+        report.status = SampleStatus::kRejectedOutlier;
+        if (report.outliers < 0xffff) ++report.outliers;
+        if (has_rate)
+          f.update_rate(relative_rate(i, is_root, f, sample, parent_rate), noise_.measurement_rate);
       } else if (has_rate) {
-        // Gyro: the segment's world-relative rate in its own frame, minus the parent's seen from
-        // this segment (through the prediction, held constant), gives the relative rate the state
-        // holds.
-        const Vec3<S> rate_segment =
-            mounted_identity_[i] ? sample.rate_sensor_rad_s
-                                 : rotate_inverse(q_sensor_segment_[i], sample.rate_sensor_rad_s);
-        const Vec3<S> z_rate =
-            is_root ? rate_segment
-                    : Vec3<S>(rate_segment - rotate_inverse(f.quaternion(), parent_rate));
-        f.update_quaternion_and_rate(z, uncertainty_[i], z_rate, noise_.measurement_rate);
+        f.update_quaternion_and_rate(z, uncertainty_[i],
+                                     relative_rate(i, is_root, f, sample, parent_rate),
+                                     noise_.measurement_rate);
       } else {
         f.update_quaternion(z, uncertainty_[i]);
       }
+    }
+    if (report.status == SampleStatus::kUpdated) {
       report.stale_frames = 0;
     } else if (report.stale_frames < 0xffff) {
       ++report.stale_frames;
@@ -288,10 +359,46 @@ class SkeletonFilter {
 
   // The process noise and step the rotation filters use (for an offline smoother's backward pass).
   const RotationNoise<S>& rotation_noise() const { return noise_; }
+  // The factor on the rate's process noise a predict from this rate uses: 1 + (|rate| / speed)^2,
+  // capped; 1 without the speed term. No square root: |rate|^2 is compared with the cap first.
+  S process_noise_factor(const Vec3<S>& rate_rad_s) const {
+    static constexpr S kOne = S(1), kMaxFactor = S(1 + kSpeedCap * kSpeedCap);
+    if (!speed_on_) return kOne;
+    const S n2 = rate_rad_s.squaredNorm();
+    return n2 >= max_speed2_ ? kMaxFactor : kOne + n2 * inv_speed2_;
+  }
   S period_s() const { return period_s_; }
   const Vec3<S>& rate_world(int i) const { return rate_world_[i]; }
 
  private:
+  // Gyro: the segment's world-relative rate in its own frame, minus the parent's seen from this
+  // segment (through the prediction, held constant), gives the relative rate the state holds.
+  Vec3<S> relative_rate(int i, bool is_root, const SegmentFilter& f, const SensorSample<S>& sample,
+                        const Vec3<S>& parent_rate) const {
+    const Vec3<S> rate_segment =
+        mounted_identity_[i] ? sample.rate_sensor_rad_s
+                             : rotate_inverse(q_sensor_segment_[i], sample.rate_sensor_rad_s);
+    return is_root ? rate_segment
+                   : Vec3<S>(rate_segment - rotate_inverse(f.quaternion(), parent_rate));
+  }
+
+  enum Gate : uint8_t { kPass, kReject, kReacquire };
+
+  // The outlier gate on the predicted state: |y|^2 against gate^2 tr(S) / 4, S = P_qq(-) + r I4,
+  // about 20 operations. A segment that has gone reacquire_frames_ frames without an accepted
+  // sample starts afresh from a failing one instead.
+  Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& z,
+                  const SegmentReport& report) const {
+    if (!gate_on_) return kPass;
+    const Quat<S> q = f.quaternion();
+    const Quat<S> y = nearest_sign(z, q) - q;
+    const auto p = f.covariance();
+    static constexpr S kFour = S(4);
+    const S trace = p(0, 0) + p(1, 1) + p(2, 2) + p(3, 3) + kFour * uncertainty_[i];
+    if (!(y.squaredNorm() > gate_quarter_ * trace)) return kPass;
+    return report.stale_frames < reacquire_frames_ ? kReject : kReacquire;
+  }
+
   SampleStatus check(const Segment& seg, const SensorSample<S>& sample) const {
     if (!seg.has_sensor) return SampleStatus::kNoSensor;
     if (!(sample.flags & kHasOrientation)) return SampleStatus::kStale;
@@ -316,6 +423,13 @@ class SkeletonFilter {
   S process_velocity_ = S(0);
   S position_variance_ = S(0);
   S initial_rate_variance_ = S(0);
+  S gate_quarter_ = S(0);  // outlier_gate^2 / 4
+  bool gate_on_ = false;
+  uint16_t reacquire_frames_ = 0;
+  static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
+  bool speed_on_ = false;
+  S inv_speed2_ = S(0);  // 1 / speed^2
+  S max_speed2_ = S(0);  // (cap speed)^2, (rad/s)^2
   SegmentFilter rotation_[N];
   RotationNoise<S> noise_{};  // process and gyro noise, shared by all segments
   S uncertainty_[N];          // the per-segment measurement uncertainty
@@ -324,6 +438,7 @@ class SkeletonFilter {
   Quat<S> q_world_[N];
   Vec3<S> rate_world_[N];  // world-relative angular velocity, segment frame, rad/s
   SegmentReport reports_[N];
+  uint32_t reacquisitions_ = 0;
   TranslationFilter<S> translation_;
   bool translation_initialized_ = false;
 };

@@ -21,6 +21,7 @@ enum class Status : uint8_t {
   kSampleNonFinite,  // rejected: NaN or infinity in the sample
   kSampleNotUnit,    // rejected: quaternion norm too far from 1
   kBadArgument,
+  kSampleOutlier,  // rejected: failed the outlier gate (FilterSettings::outlier_gate)
 };
 
 constexpr const char* to_string(Status s) {
@@ -51,6 +52,8 @@ constexpr const char* to_string(Status s) {
       return "sample rejected: quaternion not of unit length";
     case Status::kBadArgument:
       return "bad argument";
+    case Status::kSampleOutlier:
+      return "sample rejected: an outlier against the prediction";
   }
   return "unknown status";
 }

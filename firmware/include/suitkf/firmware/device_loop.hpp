@@ -74,6 +74,18 @@ class DeviceLoop {
     return Status::kOk;
   }
 
+  // A new host on the link while the loop runs (the last one went away without a Stop: killed,
+  // unplugged): greets it as configure() would, with the start delimiter and a hello (then once
+  // a second until it speaks), but keeps the filter and the frame numbering, so that the host can
+  // count the frames produced while nobody listened as missing instead of seeing a restart.
+  void resume_for_new_host() {
+    host_spoke_ = false;
+    decoder_ = protocol::FrameDecoder{};
+    command_count_ = 0;
+    send_start_delimiter();
+    send_hello();
+  }
+
   // One frame: waits for its instant, then the instant's work and the boundary's.
   void run_frame() {
     ports_.clock->sleep_until_us(next_us_);

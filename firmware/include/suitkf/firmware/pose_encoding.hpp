@@ -18,6 +18,7 @@ constexpr protocol::SegmentStatus segment_status(SampleStatus s) {
       return protocol::SegmentStatus::kPredicted;
     case SampleStatus::kRejectedNonFinite:
     case SampleStatus::kRejectedNotUnit:
+    case SampleStatus::kRejectedOutlier:
       return protocol::SegmentStatus::kRejected;
     case SampleStatus::kNoSensor:
       return protocol::SegmentStatus::kNoSensor;

@@ -5,7 +5,8 @@
 // offset, so the samples of the n-th sensor instant carry exactly the loop's n-th instant time when
 // both run at the same rate. A sample stamped half a period or more after the current instant
 // belongs to the next one: it is held back and collection ends, so a source that is ahead never
-// smears two instants into one frame.
+// smears two instants into one frame. One stamped further ahead waits aside until the next sample
+// says whether the stream skipped ahead (it is held) or it was a glitch (it is dropped).
 #pragma once
 
 #include <cstddef>
@@ -48,11 +49,18 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
                         hal::TimeUs deadline_us) override {
     *count = 0;
     size_t fresh = 0;
-    if (has_held_) {
-      if (held_.timestamp_us >= instant_us_ + half_period_us_) return hal::IoStatus::kOk;
-      has_held_ = false;
-      if (capacity > 0) out[(*count)++] = held_;
-      ++fresh;
+    answered_ = 0;
+    while (held_count_ > 0) {
+      if (held_[0].timestamp_us >= instant_us_ + half_period_us_) return hal::IoStatus::kOk;
+      if (*count < capacity) out[(*count)++] = held_[0];
+      count_answer(held_[0], &fresh);
+      held_[0] = held_[1];
+      --held_count_;
+    }
+    if (has_pending_ && pending_.timestamp_us < instant_us_ + half_period_us_) {
+      has_pending_ = false;  // its instant came: it was no glitch, the bus had moved on
+      if (*count < capacity) out[(*count)++] = pending_;
+      count_answer(pending_, &fresh);
     }
     for (;;) {
       if (!drain_decoder(out, capacity, count, &fresh)) return hal::IoStatus::kOk;  // next instant
@@ -86,6 +94,11 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
   // A sample stamped further ahead of the loop than this is not of the next instant but corrupt
   // (or the sensor clock jumped); holding it would stall the source.
   static constexpr hal::TimeUs kMaxLeadUs = 1000000;
+  // No body-worn gyro measures more than 2000 deg/s (MEMS full scales top out there). A rate
+  // beyond it is a corrupt message that passed the 8-bit checksum (a truncated message joined to
+  // the next one's bytes, bus noise), whose quaternion cannot be trusted either; fused, such a
+  // rate threw the filter tens of degrees off (docs/reliability.md, the soak).
+  static constexpr float kMaxRateRadS = 34.9f;
 
   // Moves decoded samples of this instant to `out`; false when one of the next instant turned up
   // (it is held back).
@@ -96,7 +109,7 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
       if (st == sensors::DecodeStatus::kNeedMore) return true;
       if (st != sensors::DecodeStatus::kOk) continue;
       const uint8_t bid = s.sensor_id;
-      if (bid >= kMaxBusIds || segment_for_bid_[bid] == kUnmapped) {
+      if (bid >= kMaxBusIds || segment_for_bid_[bid] == kUnmapped || !plausible_rate(s)) {
         ++unusable_;
         continue;
       }
@@ -113,12 +126,54 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
         continue;
       }
       if (h.timestamp_us >= instant_us_ + half_period_us_) {
-        held_ = h;
-        has_held_ = true;
+        // Ahead of this instant. The next instant's: held, collection ends. Further ahead it is
+        // either the first sample after a gap in the stream (every sensor silent) or one sample
+        // stamped wrong (a glitch); held, it would stall every sensor until its time, so it waits
+        // aside (pending) while reading goes on, and the next sample tells which it was.
+        const bool far = h.timestamp_us >= instant_us_ + 3 * half_period_us_;
+        if (far && !has_pending_) {
+          pending_ = h;
+          has_pending_ = true;
+          continue;
+        }
+        if (has_pending_) {
+          if (h.timestamp_us + half_period_us_ <= pending_.timestamp_us) {
+            ++unusable_;  // the bus's next sample comes before it: the pending one was a glitch
+          } else {
+            held_[held_count_++] = pending_;  // the bus did move on: both are of that instant
+          }
+          has_pending_ = false;
+        }
+        held_[held_count_++] = h;
         return false;
       }
+      if (has_pending_ && h.timestamp_us + half_period_us_ >= instant_us_) {
+        ++unusable_;  // a sample of this instant after it: the pending one was a glitch
+        has_pending_ = false;
+      }
       out[(*count)++] = h;
-      ++*fresh;
+      count_answer(h, fresh);
+    }
+    return true;
+  }
+
+  // Collection ends once every sensor has answered for this instant, each counting once: a
+  // second sample of one sensor ending collection before another sensor's was read would keep that
+  // sensor one instant behind, and stale (found by the soak, docs/reliability.md).
+  void count_answer(const hal::SensorSample& h, size_t* fresh) {
+    // Not done (docs/reliability.md): a late sample (of an earlier instant) still counts. Not
+    // counting it fixes the same fault for late samples, but deadlocked the paced QEMU test images
+    // on the real recording; the cause was not found in time.
+    const uint64_t bit = uint64_t{1} << (h.segment & 63);
+    if ((answered_ & bit) != 0) return;
+    answered_ |= bit;
+    ++*fresh;
+  }
+
+  static bool plausible_rate(const sensors::OrientationSample& s) {
+    if (!s.has_rate) return true;
+    for (int k = 0; k < 3; ++k) {
+      if (!(s.rate_rad_s[k] <= kMaxRateRadS && s.rate_rad_s[k] >= -kMaxRateRadS)) return false;
     }
     return true;
   }
@@ -144,8 +199,11 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
   uint8_t segment_for_bid_[kMaxBusIds];
   size_t sensor_count_ = 0;
   hal::TimeUs instant_us_ = 0;
-  hal::SensorSample held_;
-  bool has_held_ = false;
+  hal::SensorSample held_[2];  // ahead of the instant, in arrival order; collection waits
+  size_t held_count_ = 0;
+  hal::SensorSample pending_;  // far ahead, waiting to be told a gap from a glitch
+  bool has_pending_ = false;
+  uint64_t answered_ = 0;  // segments that have answered for this instant
   bool synced_ = false;
   uint32_t last_sensor_us_ = 0;
   int64_t sensor_us_ = 0;  // sensor time since the first sample

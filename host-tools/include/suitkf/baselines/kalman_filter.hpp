@@ -17,6 +17,7 @@ struct KalmanVariant {
   bool constraints = true;  // the body model's joint specs with constraint_settings
   ConstraintSettings constraint_settings{};
   bool smoother = false;
+  bool gyro = false;            // fuse the track's rates (H = [0 I3]) where it has them
   edit::ClipContacts contacts;  // empty: no foot contact
 };
 

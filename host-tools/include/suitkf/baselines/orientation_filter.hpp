@@ -20,6 +20,9 @@ struct OrientationTrack {
   std::vector<Quat<double>> q_world;
   std::vector<uint8_t> present;               // 1 where a sample arrived; empty: all did
   std::vector<Vec3<double>> root_position_m;  // per frame, or empty
+  // The gyros, where the sensors have them: per sample as q_world, each segment's angular
+  // velocity relative to the world in its own frame (rad/s), or empty. Only our filter uses it.
+  std::vector<Vec3<double>> rate_rad_s;
 
   int frame_count() const {
     return segment_count > 0 ? static_cast<int>(q_world.size() / size_t(segment_count)) : 0;

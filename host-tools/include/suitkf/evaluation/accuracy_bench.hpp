@@ -36,12 +36,15 @@ struct Curve {
 
 struct NoiseResult {
   std::string noise;
-  double causal_jitter = 0, smoother_jitter = 0;  // ours, default settings
+  // Ours set from the sensors' noise (the equal-jitter reference), with their gyro, and with
+  // the shipped defaults (uncertainty 0.005, no gate).
+  double causal_jitter = 0, smoother_jitter = 0, gyro_jitter = 0, shipped_jitter = 0;
   std::vector<ResultRow> rows;
   std::vector<Curve> curves;
   // Goals, in percent: error below the tuned One Euro at equal jitter (causal, smoother), and
   // the DOF violation below the lowest of every baseline row.
   double causal_vs_one_euro_pct = 0, smoother_vs_one_euro_pct = 0;
+  double gyro_vs_one_euro_pct = 0, shipped_vs_one_euro_pct = 0;  // each at its own jitter
   double dof_vs_baselines_pct = 0, smoother_dof_vs_baselines_pct = 0;
 };
 

@@ -22,6 +22,11 @@ struct ClipInput {
   double clip_rate_hz = 0;
   double board_rate_hz = 0;
   OrientationSeq truth_board;  // board frames x suit segments, q_world_segment
+  // A suit recording instead of a clip (recording_input.hpp): `clip` and `map` are empty,
+  // truth_board holds the recorded orientations (no ground truth), and `recorded` says which
+  // suit segments have data (the others' sensors are silent).
+  bool recording = false;
+  std::vector<bool> recorded;
 };
 
 // False with *error ("FILE:LINE: ..." for a malformed file) when the clip cannot be used.

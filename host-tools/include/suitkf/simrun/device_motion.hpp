@@ -22,11 +22,19 @@ struct DeviceMotion {
 DeviceMotion device_motion(const log::PoseStream& stream, int frames,
                            const log::KnownTopology& suit);
 
-OrientationSeq raw_motion(const SuitReadings& readings, const log::KnownTopology& suit);
+// `silent` (per segment, may be empty): sensors that never send (no recorded data), whose
+// segments follow their parent as those without a sensor do.
+OrientationSeq raw_motion(const SuitReadings& readings, const log::KnownTopology& suit,
+                          const std::vector<bool>& silent = {});
 
 // A board-rate motion at every frame of the clip (frames before first_frame hold its first pose),
 // written into the clip's skeleton (sim::suit_to_clip; root positions are the clip's: the suit has
 // no position sensor).
 bvh::Clip motion_to_clip(const OrientationSeq& board, const ClipInput& input);
+
+// A board-rate motion in the suit's own skeleton (log::poses_to_bvh, as `suitkf export` writes
+// it: centimetres, one frame per board frame).
+bvh::Clip motion_to_suit_clip(const OrientationSeq& board, const log::KnownTopology& suit,
+                              double rate_hz);
 
 }  // namespace suitkf::simrun

@@ -21,11 +21,17 @@ bool parse_sensor_protocol(const std::string& name, SensorProtocol* out);
 struct SensorBytes {
   std::vector<uint8_t> bytes;
   long messages = 0;
+  std::vector<size_t> frame_ends;  // frame k's messages end at bytes[frame_ends[k]]
 };
 
 // readings.frames[k] is sampled at first_time_us + k / rate_hz. False with *error if a reading
 // cannot be encoded.
 bool encode_sensor_stream(SensorProtocol protocol, const SuitReadings& readings, double rate_hz,
                           uint32_t first_time_us, SensorBytes* out, std::string* error);
+
+// One frame's readings (suit segments) sampled at time_us, appended to *out (a live stream's
+// frame at a time).
+bool encode_sensor_frame(SensorProtocol protocol, const std::vector<sim::SensorReading>& frame,
+                         uint32_t time_us, std::vector<uint8_t>* out, std::string* error);
 
 }  // namespace suitkf::simrun

@@ -13,6 +13,7 @@
 #include "suitkf/simrun/board_runner.hpp"
 #include "suitkf/simrun/clip_input.hpp"
 #include "suitkf/simrun/link_log.hpp"
+#include "suitkf/simrun/recording_figures.hpp"
 #include "suitkf/simrun/sim_figures.hpp"
 #include "suitkf/simrun/suit_sensor_model.hpp"
 
@@ -26,6 +27,8 @@ struct SimOptions {
   SuitSensorModel model;  // uniform_sensor_model(...) then the file and the command line
   uint64_t seed = 1;
   int first_frame = 1;           // the CMU clips' frame 0 is a T-pose, not motion (clip_input.hpp)
+                                 // a suit recording (SUIT.csv): its first row
+  int frames = 0;                // a suit recording: its rows used (0: to the end)
   std::string log_path;          // required
   BoardRunOptions run;           // the image, QEMU, the work directory
   float uncertainty = -1;        // >= 0: SetUncertainty(all segments) after Start
@@ -34,8 +37,11 @@ struct SimOptions {
 
 struct SimResult {
   ClipInput input;
-  bvh::Clip raw_clip, out_clip;  // the raw sensors and the controller's output, in the clip
-  SimFigures figures;
+  // The raw sensors and the controller's output, in the clip's skeleton (a suit recording: in the
+  // suit's, at the board's rate).
+  bvh::Clip raw_clip, out_clip;
+  SimFigures figures;                  // a clip: against its ground truth
+  RecordingFigures recording_figures;  // a suit recording (input.recording): raw vs filtered
   LoggedRun logged;
   BoardRun board;
   int board_frames = 0;  // frames the sensors sent (at the board rate)

@@ -38,6 +38,8 @@ struct CanSourceCounters {
 class CanSyncSource final : public hal::SensorSource, public firmware::SampleLossCounter {
  public:
   static constexpr int kMaxNodes = sensors::suit_can::kMaxNodeId + 1;
+  // Frames read before a SYNC at most: every node's answer and heartbeat several times over.
+  static constexpr size_t kMaxDrainFrames = 4 * kMaxNodes;
 
   CanSyncSource(hal::CanPort* port, const hal::Clock* clock, const firmware::SuitConfig& suit);
 

@@ -1,0 +1,87 @@
+// suitkf sim --board linux: the real suitkf-linux-board process on this host, its sensor bus a
+// TCP socket the simulator serves the Xbus bytes on at the loop rate, its host link on TCP, logged
+// through the same LinkSession as every board. On a short CMU clip with dropouts every frame must
+// be logged, and the output must equal the host build's (the same loop in float; the Linux board
+// runs it in double) within 0.05 deg.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <string>
+
+#include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/simrun/simulation.hpp"
+
+namespace suitkf::simrun {
+namespace {
+
+SimOptions options(const std::string& board, const std::string& work) {
+  SimOptions o;
+  o.input = SUITKF_DATA_DIR "/mocap/cmu/02_03.bvh";
+  o.board = board;
+  o.model = uniform_sensor_model(*log::find_topology("suit23"), sim::SensorModelParams{});
+  std::string error;
+  EXPECT_TRUE(set_suit_sensor_param("noise_deg", "2", &o.model, &error)) << error;
+  EXPECT_TRUE(set_suit_sensor_param("dropout_rate_hz", "0.5", &o.model, &error)) << error;
+  o.seed = 11;
+  o.constraint_weight = 0;
+  o.log_path = work + "/" + board + ".skflog";
+  o.run.elf = SUITKF_LINUX_BOARD;
+  o.run.work_dir = work;
+  o.run.timeout_s = 30;
+  // A real-time loop: on a loaded machine a board at normal priority misses sample deadlines
+  // (the frame is then predicted, and the output is no longer the host board's).
+  o.run.priority = ::geteuid() == 0 ? 20 : 0;
+  return o;
+}
+
+TEST(SimLinux, TheLinuxBoardProcessLogsEveryFrameAndMatchesTheHostBuild) {
+  char work[] = "/tmp/suitkf-siml-XXXXXX";
+  ASSERT_NE(::mkdtemp(work), nullptr);
+  SimResult linux_run, host;
+  std::string error;
+  ASSERT_TRUE(run_simulation(options("linux", work), &linux_run, &error)) << error;
+  ASSERT_TRUE(run_simulation(options("host", work), &host, &error)) << error;
+  EXPECT_EQ(linux_run.board_frames, 144);
+  EXPECT_EQ(linux_run.frames_received, linux_run.board_frames) << linux_run.board.console;
+  EXPECT_EQ(linux_run.frames_held, 0);
+  EXPECT_EQ(linux_run.logged.stream.missed_frames, 0u);
+  EXPECT_EQ(linux_run.logged.session.bad_frames, 0u);
+  EXPECT_TRUE(linux_run.started);
+  EXPECT_EQ(linux_run.commands_failed, 0);
+  ASSERT_TRUE(linux_run.logged.stream.has_hello);
+  EXPECT_EQ(linux_run.logged.stream.hello.frame_rate_hz, 100);
+  EXPECT_EQ(linux_run.logged.stream.hello.segment_count, 23);
+  EXPECT_GT(linux_run.model_dropouts, 0);
+  ASSERT_EQ(linux_run.out_clip.frame_count, linux_run.input.clip.frame_count);
+  double max_deg = 0;
+  for (int f = 0; f < linux_run.out_clip.frame_count; ++f) {
+    const auto a = bvh::global_rotations(linux_run.out_clip, f);
+    const auto b = bvh::global_rotations(host.out_clip, f);
+    for (size_t j = 0; j < a.size(); ++j) max_deg = std::max(max_deg, a[j].angularDistance(b[j]));
+  }
+  max_deg *= 180.0 / M_PI;
+  std::printf("linux board vs host board: max %.4f deg; filtered RMS %.3f vs %.3f deg; %.1f s\n",
+              max_deg, linux_run.figures.filtered_rms_deg, host.figures.filtered_rms_deg,
+              linux_run.board.wall_s);
+  EXPECT_LT(max_deg, 0.05);
+  EXPECT_NEAR(linux_run.figures.filtered_rms_deg, host.figures.filtered_rms_deg, 0.01);
+  for (const char* f : {"/linux.skflog", "/host.skflog"}) ::unlink((std::string(work) + f).c_str());
+  ::rmdir(work);
+}
+
+TEST(SimLinux, AMissingBoardProgramIsARuntimeFailureThatNamesIt) {
+  SimOptions o = options("linux", "/tmp");
+  o.run.elf = "/nonexistent/suitkf-linux-board";
+  o.log_path = "/tmp/suitkf-siml-missing-" + std::to_string(::getpid()) + ".skflog";
+  SimResult r;
+  std::string error;
+  EXPECT_FALSE(run_simulation(o, &r, &error));
+  EXPECT_FALSE(r.bad_input);
+  EXPECT_NE(error.find("suitkf-linux-board"), std::string::npos) << error;
+  ::unlink(o.log_path.c_str());
+}
+
+}  // namespace
+}  // namespace suitkf::simrun
