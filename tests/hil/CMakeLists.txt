@@ -8,8 +8,8 @@ add_executable(hil_log_check hil_log_check.cpp)
 target_link_libraries(hil_log_check PRIVATE suitkf_hil_log_check)
 
 if(TARGET suitkf_firmware_host_run AND TARGET suitkf::logger)
-  suitkf_add_test(linux_board_tcp_test SOURCES linux_board_tcp_test.cpp child_process.cpp
-                  LIBS suitkf_hil_log_check suitkf_firmware_host_run suitkf::linux_tcp
+  suitkf_add_test(linux_board_tcp_test SOURCES linux_board_tcp_test.cpp
+                  LIBS suitkf_hil_log_check suitkf_firmware_host_run suitkf::linux_tcp suitkf::simrun
                   LABELS unit SERIAL)  # a real-time board fed over TCP: alone, or it runs late
   target_compile_definitions(linux_board_tcp_test PRIVATE
                              SUITKF_LINUX_BOARD="$<TARGET_FILE:suitkf-linux-board>"

@@ -23,8 +23,7 @@ endif()
 # The logger killed and restarted against the Linux board process over TCP (label unit).
 if(TARGET suitkf_firmware_host_run AND SUITKF_LINUX_DRIVERS AND TARGET suitkf::logger)
   suitkf_add_test(logger_restart_test SOURCES logger_restart_test.cpp
-                  ${PROJECT_SOURCE_DIR}/tests/hil/child_process.cpp
-                  LIBS suitkf_firmware_host_run suitkf::linux_tcp suitkf::log LABELS unit
+                  LIBS suitkf_firmware_host_run suitkf::linux_tcp suitkf::log suitkf::simrun LABELS unit
                   SERIAL)  # a real-time board: alone, or it runs late
   target_include_directories(logger_restart_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/hil)
   target_compile_definitions(logger_restart_test PRIVATE
