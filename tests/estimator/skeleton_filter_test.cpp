@@ -210,9 +210,13 @@ FrameInput<double, 4> turned(FrameInput<double, 4> in, double deg) {
   return in;
 }
 
+// The gate's own tests take the child's measurement against the parent's estimate: against the
+// parent's sample (sensor_noise_settings) the variance is the two sensors' and the gate is sqrt(2)
+// wider, past the 25-degree spike at these settings.
 FilterSettings gated_settings() {
   FilterSettings s = sensor_noise_settings(1.0f);
   s.rate_hz = 100;
+  s.parent_sample_reference = false;
   return s;
 }
 
@@ -358,6 +362,71 @@ TEST(SkeletonFilter, SpeedDependentProcessNoiseGrowsWithTheSquaredRateUpToItsCap
   expect_speed_factor<double>();
   expect_speed_factor<float>();
   expect_speed_factor<Fixed32>();
+}
+
+// parent_sample_reference: the child's measurement is conj(m_parent) m_child with the variance
+// r_child + r_parent where the parent's sample was accepted, and conj(parent's estimate) m_child
+// with r_child where it was not; the child's state follows a lone RotationFilter fed exactly that,
+// and its global orientation is still composed from the parent's estimate.
+TEST(SkeletonFilter, ParentSampleReferenceMeasuresAgainstTheParentsOwnSample) {
+  TwoSegments body;
+  FilterSettings settings;
+  settings.rate_hz = 100;
+  settings.parent_sample_reference = true;
+  SkeletonFilter<double, 4> f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  const double r_parent = 2e-3, r_child = 5e-4;
+  ASSERT_EQ(f.set_measurement_uncertainty(0, r_parent), Status::kOk);
+  ASSERT_EQ(f.set_measurement_uncertainty(1, r_child), Status::kOk);
+  const float rate2 = settings.rate_hz * settings.rate_hz;
+  const RotationNoise<double> noise{double(settings.process_noise_quat),
+                                    double(settings.process_noise_rate * rate2), 0.0, 0.0};
+  const double dt = double(1.0f / settings.rate_hz);
+  RotationFilter<double> lone;
+  SkeletonFilter<double, 4> estimate_reference;  // the paper's hierarchy, for contrast
+  settings.parent_sample_reference = false;
+  ASSERT_EQ(estimate_reference.configure(&body.model, settings), Status::kOk);
+  ASSERT_EQ(estimate_reference.set_measurement_uncertainty(0, r_parent), Status::kOk);
+  ASSERT_EQ(estimate_reference.set_measurement_uncertainty(1, r_child), Status::kOk);
+  double largest_difference = 0;
+  for (int k = 0; k < 120; ++k) {
+    FrameInput<double, 4> in = truth_frame(k, 100, false);
+    // Deterministic noise on both samples, so that the parent's estimate is not its sample.
+    for (int i = 0; i < 2; ++i)
+      in.sensors[i].q_world_sensor = multiply(
+          in.sensors[i].q_world_sensor,
+          rotation_increment<double>(Vec3<double>(std::sin(1.3 * k + i), std::cos(0.7 * k + 2 * i),
+                                                  std::sin(2.1 * k - i)) *
+                                     0.02));
+    const bool parent_missing = k >= 60 && k < 70;
+    if (parent_missing) in.sensors[0].flags = 0;
+    f.step(in);
+    estimate_reference.step(in);
+    const Quat<double> reference =
+        parent_missing ? f.q_world_segment(0) : normalized(in.sensors[0].q_world_sensor);
+    const Quat<double> z = multiply(conjugate(reference), normalized(in.sensors[1].q_world_sensor));
+    const double r = parent_missing ? r_child : r_child + r_parent;
+    if (k == 0) {
+      lone.reset(z, r, double(settings.initial_rate_variance));
+    } else {
+      lone.predict(noise, dt);
+      lone.update_quaternion(z, r);
+    }
+    ASSERT_LT(angle_between_rad(f.q_parent_segment(1), lone.quaternion()), 1e-12) << k;
+    ASSERT_LT((f.rate_rad_s(1) - lone.rate()).norm(), 1e-9) << k;
+    EXPECT_LT(angle_between_rad(f.q_world_segment(1),
+                                multiply(f.q_world_segment(0), f.q_parent_segment(1))),
+              1e-12);
+    // The root has no parent: the same either way.
+    EXPECT_LT(angle_between_rad(f.q_world_segment(0), estimate_reference.q_world_segment(0)),
+              1e-15);
+    largest_difference =
+        std::max(largest_difference,
+                 angle_between_rad(f.q_parent_segment(1), estimate_reference.q_parent_segment(1)));
+  }
+  EXPECT_GT(largest_difference, 1e-3);  // the option does change the child
+  EXPECT_TRUE(sensor_noise_settings(1.0f).parent_sample_reference);
+  EXPECT_FALSE(FilterSettings{}.parent_sample_reference);
 }
 
 TEST(SkeletonFilter, PerSegmentUncertaintyIsAKnobOfThatSegmentOnly) {

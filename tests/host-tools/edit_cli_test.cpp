@@ -184,8 +184,8 @@ TEST(EditCli, BadUsageExitsWith2) {
 TEST(BenchCli, EstimatorBenchmarkPrintsOneJsonObjectWithEveryVariant) {
   const CliRun r = run_cli("bench estimator --json --frames 50");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* key : {"\"float\"", "\"double\"", "\"fixed\"", "\"dense\"", "\"monolithic\"",
-                          "\"segment_updates_per_s\"", "\"state_bytes_float\""})
+  for (const char* key : {"\"float\"", "\"double\"", "\"fixed\"", "\"fixed+joints\"", "\"dense\"",
+                          "\"monolithic\"", "\"segment_updates_per_s\"", "\"state_bytes_float\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key;
   EXPECT_EQ(r.output.front(), '{');
 }

@@ -17,7 +17,7 @@ Status KalmanFilter::run(const OrientationTrack& in, OrientationTrack* out) cons
     st = table->configure(*model_, c);
     for (size_t p = 0; st == Status::kOk && p < v_.contacts.points.size(); ++p) {
       ContactSettings cs = v_.contacts.settings;
-      cs.uncertainty_m2 = ContactSettings{}.uncertainty_m2;
+      cs.uncertainty_m2 = v_.contact_uncertainty_m2;
       st = table->add_contact_point(v_.contacts.points[p], cs);
     }
     if (st != Status::kOk) return st;

@@ -19,6 +19,7 @@
 #include "bench/suit_input.hpp"
 #include "suitkf/estimator/fixed_point.hpp"
 #include "suitkf/estimator/skeleton_filter.hpp"
+#include "suitkf/estimator/topologies/suit23_joints.hpp"
 #include "suitkf/io/gyro_alignment.hpp"
 #include "suitkf/io/suit_recording.hpp"
 
@@ -108,8 +109,17 @@ template <class S>
 struct Hierarchical {
   const BodyModel<N>* model;
   FilterSettings settings;
+  bool constrained = false;  // the model's joint constraints at their default weight (1)
   std::unique_ptr<SkeletonFilter<S, N>> f = std::make_unique<SkeletonFilter<S, N>>();
-  void reset_filter() { f->configure(model, settings); }
+  std::unique_ptr<ConstraintTable<S, N>> table = std::make_unique<ConstraintTable<S, N>>();
+  void reset_filter() {
+    if (!constrained) {
+      f->configure(model, settings);
+      return;
+    }
+    table->configure(*model, ConstraintSettings{});
+    f->configure(model, settings, table.get());
+  }
   void step(const FrameInput<S, N>& in) { f->step(in); }
   const Quat<S>& q_world(int i) const { return f->q_world_segment(i); }
 };
@@ -132,6 +142,22 @@ struct Monolithic {
   void step(const FrameInput<double, N>& in) { f.step(in.sensors); }
   const Quat<double>& q_world(int i) const { return f.q_world_segment(i); }
 };
+
+// SkeletonFilter<double> on the same input: the reference each variant's accuracy is taken against.
+Reference double_reference(const BodyModel<N>& model, const FilterSettings& settings,
+                           bool constrained, const std::vector<FrameInput<double, N>>& in,
+                           const std::vector<int>& sensed, int frames) {
+  Reference ref;
+  ref.sensed = sensed;
+  Hierarchical<double> h{&model, settings, constrained};
+  h.reset_filter();
+  ref.q.reserve(size_t(frames) * sensed.size());
+  for (int k = 0; k < frames; ++k) {
+    h.step(in[k]);
+    for (int i : sensed) ref.q.push_back(h.q_world(i));
+  }
+  return ref;
+}
 
 std::string compiler_version() {
 #if defined(__clang__)
@@ -237,17 +263,13 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
   const std::vector<FrameInput<double, N>> in_d = suit23_frames<double>(rec, frames);
   const std::vector<FrameInput<float, N>> in_f = suit23_frames<float>(rec, frames);
 
-  Reference ref;
-  ref.sensed = sensed_segments(rec);
-  {
-    Hierarchical<double> h{&model, settings};
-    h.reset_filter();
-    ref.q.reserve(size_t(frames) * ref.sensed.size());
-    for (int k = 0; k < frames; ++k) {
-      h.step(in_d[k]);
-      for (int i : ref.sensed) ref.q.push_back(h.q_world(i));
-    }
-  }
+  const std::vector<int> sensed = sensed_segments(rec);
+  const Reference ref = double_reference(model, settings, false, in_d, sensed, frames);
+  // The same with the suit's joint constraints (kSuit23Joints) at weight 1, for the constrained
+  // fixed-point row: each is compared with double run the same way.
+  BodyModel<N> jointed = model;
+  topologies::apply_joints(jointed.segments, topologies::kSuit23Joints, N);
+  const Reference ref_c = double_reference(jointed, settings, true, in_d, sensed, frames);
 
   std::vector<Result> results;
   {
@@ -263,6 +285,13 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
     Hierarchical<Fixed32> h{&model, settings};
     results.push_back(measure("fixed", h, in_x, frames, ref));
     results.back().note = "SkeletonFilter<Fixed32 (Q7.24), 23> on the host CPU";
+    Hierarchical<float> hc{&jointed, settings, true};
+    results.push_back(measure("float+joints", hc, in_f, frames, ref_c));
+    results.back().note = "float, kSuit23Joints constraints at weight 1, against double with them";
+    Hierarchical<Fixed32> xc{&jointed, settings, true};
+    results.push_back(measure("fixed+joints", xc, in_x, frames, ref_c));
+    results.back().note =
+        "Fixed32, kSuit23Joints constraints at weight 1, against double with them";
   }
   {
     Dense d{&model, settings};
@@ -279,8 +308,8 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
                           std::to_string(mono_frames) + " frames per pass";
   }
   const Result& rf = results[0];
-  const Result& rdense = results[3];
-  const Result& rmono = results[4];
+  const Result& rdense = results[5];
+  const Result& rmono = results[6];
   const double float_over_dense = rf.frames_per_s / rdense.frames_per_s;
   const double hier_over_mono = segment_updates_per_s(rf) / segment_updates_per_s(rmono);
   const size_t bytes_f = sizeof(SkeletonFilter<float, N>);
@@ -297,7 +326,7 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
     std::fprintf(out,
                  "  \"input\": {\"file\": \"%s\", \"topology\": \"kSuit23\", \"rate_hz\": %.0f, "
                  "\"sensed_segments\": %zu, \"frames\": %d, \"flags\": \"orientation+gyro\"},\n",
-                 json_escape(kRecording).c_str(), double(kSuitRateHz), ref.sensed.size(), frames);
+                 json_escape(kRecording).c_str(), double(kSuitRateHz), sensed.size(), frames);
     std::fprintf(out,
                  "  \"model\": \"kSuit23 with has_sensor where the recording has an IMU (L3 on, "
                  "shoulders off)\",\n");
@@ -330,16 +359,16 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
   }
 
   std::fprintf(out, "suitkf bench estimator: %s, %d frames, %zu sensed of %d segments, %.0f Hz\n",
-               kRecording, frames, ref.sensed.size(), N, double(kSuitRateHz));
-  std::fprintf(out, "%-11s %8s %14s %16s %12s %12s %12s\n", "variant", "frames", "frames/s",
+               kRecording, frames, sensed.size(), N, double(kSuitRateHz));
+  std::fprintf(out, "%-13s %8s %14s %16s %12s %12s %12s\n", "variant", "frames", "frames/s",
                "seg updates/s", "ns/seg upd", "rms deg", "max deg");
   for (const Result& r : results) {
     if (!r.available) {
-      std::fprintf(out, "%-11s unavailable: %s\n", r.name.c_str(), r.reason.c_str());
+      std::fprintf(out, "%-13s unavailable: %s\n", r.name.c_str(), r.reason.c_str());
       continue;
     }
     const double sups = segment_updates_per_s(r);
-    std::fprintf(out, "%-11s %8d %14.1f %16.1f %12.1f %12.3g %12.3g\n", r.name.c_str(), r.frames,
+    std::fprintf(out, "%-13s %8d %14.1f %16.1f %12.1f %12.3g %12.3g\n", r.name.c_str(), r.frames,
                  r.frames_per_s, sups, 1e9 / sups, r.rms_deg, r.max_deg);
   }
   for (const Result& r : results)

@@ -9,6 +9,13 @@
 namespace suitkf::evaluation {
 namespace {
 
+// The foot contacts' pseudo-measurement variance for the noise-derived rows, m^2: about the
+// variance of the foot position that a degree or two of leg joint-angle error leaves (a 3 cm
+// standard deviation), where the shipped 1e-6 (1 mm) pins the foot to an anchor taken from the
+// noisy estimate at touchdown and forces the error into the leg's joint angles. Measured at
+// 1 degree (docs/results.md): 1e-6 costs the legs 0.5 degrees of error; 1e-3 to 1e-2 the same.
+constexpr float kNoisyContactUncertaintyM2 = 1e-3f;
+
 std::string fmt(const char* f, double a, double b = 0) {
   char buf[96];
   std::snprintf(buf, sizeof buf, f, a, b);
@@ -16,8 +23,9 @@ std::string fmt(const char* f, double a, double b = 0) {
 }
 
 FilterSetting ours(Family family, const FilterSettings& settings, const std::string& params,
-                   bool is_default) {
+                   bool is_default, float contact_uncertainty_m2 = kNoisyContactUncertaintyM2) {
   baselines::KalmanVariant v;
+  v.contact_uncertainty_m2 = contact_uncertainty_m2;
   v.settings = settings;
   // As suitkf edit: the root position variance follows the uncertainty, 0.01 m^2 per unit.
   v.settings.position_uncertainty_m2 = settings.measurement_uncertainty * 0.01f;
@@ -39,6 +47,7 @@ std::string describe(const FilterSettings& s) {
   if (s.process_noise_speed_rad_s > 0)
     out += fmt(", Q %.3g x (1 + (|w| / %g rad/s)^2)", s.process_noise_rate,
                s.process_noise_speed_rad_s);
+  if (s.parent_sample_reference) out += ", parent's sample";
   return out;
 }
 
@@ -71,7 +80,8 @@ const char* family_name(Family f) {
 }
 
 FilterSetting shipped_setting(Family family) {
-  return ours(family, FilterSettings{}, "shipped defaults: " + describe(FilterSettings{}), false);
+  return ours(family, FilterSettings{}, "shipped defaults: " + describe(FilterSettings{}), false,
+              ContactSettings{}.uncertainty_m2);
 }
 
 std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s) {
@@ -108,9 +118,13 @@ std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s
     s.measurement_uncertainty *= k;
     g.push_back(ours(Family::kOurs, s, describe(s), false));
   }
-  g.push_back(ours(Family::kOursShipped, FilterSettings{},
-                   "shipped defaults: " + describe(FilterSettings{}), false));
-  g.push_back(ours(Family::kOursGyro, derived, d, true));
+  g.push_back(shipped_setting(Family::kOursShipped));
+  // With the gyro the parent's estimate is far better than its sample: the gyro row takes the
+  // relative measurement against the estimate (with the sample: 2.633 degrees at 3 degrees of
+  // noise against 1.7, measured).
+  FilterSettings gyro = derived;
+  gyro.parent_sample_reference = false;
+  g.push_back(ours(Family::kOursGyro, gyro, "from the noise: " + describe(gyro), true));
   g.push_back(ours(Family::kOursSmoother, derived, d, true));
   for (float k : {0.3f, 3.0f}) {
     FilterSettings s = derived;

@@ -70,6 +70,15 @@ struct FilterSettings {
   // estimated rate relative to the parent (rad/s), the factor capped at 101: a still joint (the
   // spine) is smoothed hard, a swinging limb followed. The cap keeps Q7.24 in range.
   float process_noise_speed_rad_s = 0.0f;
+  // What a segment's parent-relative measurement is taken against (false: the paper's hierarchy).
+  // False: the parent's estimate of this frame, z = conj(q_world_parent(+)) q_world_segment; the
+  // parent's estimation error, low-pass and so correlated from frame to frame, then enters the
+  // child's measurement and, once tracked, its joint angle. True: the parent's own sample of this
+  // frame where it was accepted (the estimate otherwise), z = conj(m_parent) m_segment, whose
+  // error is the two sensors' white noise, with the two uncertainties added as its variance. The
+  // global orientations are composed from the estimates either way. On the CMU clips it lowers the
+  // joint-angle error by 15 % at 1 and 3 degrees of sensor noise (docs/results.md).
+  bool parent_sample_reference = false;
 };
 
 // Settings for a sensor of the stated white orientation noise (degrees, standard deviation per
@@ -77,7 +86,8 @@ struct FilterSettings {
 // that noise's variance per quaternion component (a rotation error e moves a unit quaternion by
 // e/2: (noise/2)^2, times kNoiseUncertaintyFactor), the outlier gate is on, and the rate's
 // process noise is that of human motion (small at rest, growing with the joint's speed), the same
-// at every noise level.
+// at every noise level; each relative measurement is taken against the parent's own sample, so
+// that its variance is the two sensors' (parent_sample_reference).
 // 0 degrees: uncertainty 0 (the input reproduced) and no gate.
 constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings base = {}) {
   const float noise_rad = noise_deg * 0.017453292519943295f;
@@ -85,6 +95,7 @@ constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings b
   base.process_noise_rate = kHumanMotionProcessNoiseRate;
   base.process_noise_speed_rad_s = kHumanMotionSpeedRadS;
   base.outlier_gate = noise_deg > 0.0f ? kDefaultOutlierGate : 0.0f;
+  base.parent_sample_reference = true;
   return base;
 }
 
@@ -156,6 +167,7 @@ class SkeletonFilter {
     gate_on_ = settings.outlier_gate > 0.0f;
     reacquire_frames_ = settings.outlier_reacquire_frames;
     speed_on_ = settings.process_noise_speed_rad_s > 0.0f;
+    parent_sample_ = settings.parent_sample_reference;
     if (speed_on_) {
       const float w0 = settings.process_noise_speed_rad_s;
       inv_speed2_ = S(1.0f / (w0 * w0));
@@ -194,7 +206,10 @@ class SkeletonFilter {
   // constraints, root first; then the root translation, with the foot contacts (which need this
   // frame's rotations).
   void step(const FrameInput<S, N>& in) {
-    for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i]);
+    // Each segment's accepted global orientation of this frame (parent_sample_reference), on the
+    // stack: the filter object stays within its 8 KiB.
+    Quat<S> sampled[N];
+    for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled);
     step_translation(in);
   }
 
@@ -287,12 +302,16 @@ class SkeletonFilter {
     }
   }
 
-  void step_segment(int i, const SensorSample<S>& sample) {
+  void step_segment(int i, const SensorSample<S>& sample, Quat<S>* sampled) {
     const int16_t parent = model_->segments[i].parent;
     if (parent == kNoParent) {
-      step_segment_with_parent(i, sample, quat_identity<S>(), Vec3<S>::Zero());
+      step_segment_impl(i, sample, quat_identity<S>(), Vec3<S>::Zero(), nullptr, S(0), &sampled[i]);
+    } else if (parent_sample_ && reports_[parent].status == SampleStatus::kUpdated) {
+      step_segment_impl(i, sample, q_world_[parent], rate_world_[parent], &sampled[parent],
+                        uncertainty_[parent], &sampled[i]);
     } else {
-      step_segment_with_parent(i, sample, q_world_[parent], rate_world_[parent]);
+      step_segment_impl(i, sample, q_world_[parent], rate_world_[parent], nullptr, S(0),
+                        &sampled[i]);
     }
   }
 
@@ -302,6 +321,16 @@ class SkeletonFilter {
   // offline smoother passes the parent's smoothed ones.
   void step_segment_with_parent(int i, const SensorSample<S>& sample, const Quat<S>& q_world_parent,
                                 const Vec3<S>& parent_rate) {
+    step_segment_impl(i, sample, q_world_parent, parent_rate, nullptr, S(0), nullptr);
+  }
+
+ private:
+  // The step with, optionally, the parent's accepted sample of this frame as the reference of the
+  // relative measurement (parent_sample_reference) and its uncertainty, added to this segment's;
+  // the segment's own accepted global orientation is written to *sampled (if not null).
+  void step_segment_impl(int i, const SensorSample<S>& sample, const Quat<S>& q_world_parent,
+                         const Vec3<S>& parent_rate, const Quat<S>* parent_sample,
+                         S parent_uncertainty, Quat<S>* sampled) {
     const Segment& seg = model_->segments[i];
     const bool is_root = seg.parent == kNoParent;
     SegmentFilter& f = rotation_[i];
@@ -321,12 +350,14 @@ class SkeletonFilter {
       const Quat<S> q_world_sensor = normalized(sample.q_world_sensor);
       const Quat<S> q_world_segment =
           mounted_identity_[i] ? q_world_sensor : multiply(q_world_sensor, q_sensor_segment_[i]);
-      const Quat<S> z =
-          is_root ? q_world_segment : multiply(conjugate(q_world_parent), q_world_segment);
+      const Quat<S>& reference = parent_sample != nullptr ? *parent_sample : q_world_parent;
+      const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
+      const S r = parent_sample != nullptr ? uncertainty_[i] + parent_uncertainty : uncertainty_[i];
+      if (sampled != nullptr) *sampled = q_world_segment;
       const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
-      const Gate gate = report.initialized ? gate_check(i, f, z, report) : kPass;
+      const Gate gate = report.initialized ? gate_check(f, z, r, report) : kPass;
       if (!report.initialized || gate == kReacquire) {
-        f.reset(z, uncertainty_[i], initial_rate_variance_);
+        f.reset(z, r, initial_rate_variance_);
         if (report.initialized) ++reacquisitions_;
         report.initialized = true;
       } else if (gate == kReject) {
@@ -336,11 +367,10 @@ class SkeletonFilter {
         if (has_rate)
           f.update_rate(relative_rate(i, is_root, f, sample, parent_rate), noise_.measurement_rate);
       } else if (has_rate) {
-        f.update_quaternion_and_rate(z, uncertainty_[i],
-                                     relative_rate(i, is_root, f, sample, parent_rate),
+        f.update_quaternion_and_rate(z, r, relative_rate(i, is_root, f, sample, parent_rate),
                                      noise_.measurement_rate);
       } else {
-        f.update_quaternion(z, uncertainty_[i]);
+        f.update_quaternion(z, r);
       }
     }
     if (report.status == SampleStatus::kUpdated) {
@@ -357,6 +387,7 @@ class SkeletonFilter {
         is_root ? f.rate() : Vec3<S>(f.rate() + rotate_inverse(f.quaternion(), parent_rate));
   }
 
+ public:
   // The process noise and step the rotation filters use (for an offline smoother's backward pass).
   const RotationNoise<S>& rotation_noise() const { return noise_; }
   // The factor on the rate's process noise a predict from this rate uses: 1 + (|rate| / speed)^2,
@@ -387,14 +418,14 @@ class SkeletonFilter {
   // The outlier gate on the predicted state: |y|^2 against gate^2 tr(S) / 4, S = P_qq(-) + r I4,
   // about 20 operations. A segment that has gone reacquire_frames_ frames without an accepted
   // sample starts afresh from a failing one instead.
-  Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& z,
+  Gate gate_check(const SegmentFilter& f, const Quat<S>& z, S r,
                   const SegmentReport& report) const {
     if (!gate_on_) return kPass;
     const Quat<S> q = f.quaternion();
     const Quat<S> y = nearest_sign(z, q) - q;
     const auto p = f.covariance();
     static constexpr S kFour = S(4);
-    const S trace = p(0, 0) + p(1, 1) + p(2, 2) + p(3, 3) + kFour * uncertainty_[i];
+    const S trace = p(0, 0) + p(1, 1) + p(2, 2) + p(3, 3) + kFour * r;
     if (!(y.squaredNorm() > gate_quarter_ * trace)) return kPass;
     return report.stale_frames < reacquire_frames_ ? kReject : kReacquire;
   }
@@ -428,8 +459,9 @@ class SkeletonFilter {
   uint16_t reacquire_frames_ = 0;
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
   bool speed_on_ = false;
-  S inv_speed2_ = S(0);  // 1 / speed^2
-  S max_speed2_ = S(0);  // (cap speed)^2, (rad/s)^2
+  bool parent_sample_ = false;  // parent_sample_reference
+  S inv_speed2_ = S(0);         // 1 / speed^2
+  S max_speed2_ = S(0);         // (cap speed)^2, (rad/s)^2
   SegmentFilter rotation_[N];
   RotationNoise<S> noise_{};  // process and gyro noise, shared by all segments
   S uncertainty_[N];          // the per-segment measurement uncertainty

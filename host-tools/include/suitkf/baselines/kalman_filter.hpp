@@ -19,6 +19,8 @@ struct KalmanVariant {
   bool smoother = false;
   bool gyro = false;            // fuse the track's rates (H = [0 I3]) where it has them
   edit::ClipContacts contacts;  // empty: no foot contact
+  // The contact pseudo-measurements' variance (m^2), replacing the detector's.
+  float contact_uncertainty_m2 = ContactSettings{}.uncertainty_m2;
 };
 
 class KalmanFilter : public OrientationFilter {
