@@ -10,25 +10,15 @@
 #include <cmath>
 #include <string>
 
-#include "suitkf/bvh/bvh_pose.hpp"
-#include "suitkf/simrun/simulation.hpp"
+#include "short_clip_run.hpp"
 
 namespace suitkf::simrun {
 namespace {
 
 SimOptions options(const std::string& board, const std::string& work) {
-  SimOptions o;
-  o.input = SUITKF_DATA_DIR "/mocap/cmu/02_03.bvh";
-  o.board = board;
-  o.model = uniform_sensor_model(*log::find_topology("suit23"), sim::SensorModelParams{});
-  std::string error;
-  EXPECT_TRUE(set_suit_sensor_param("noise_deg", "2", &o.model, &error)) << error;
-  EXPECT_TRUE(set_suit_sensor_param("dropout_rate_hz", "0.5", &o.model, &error)) << error;
-  o.seed = 11;
+  SimOptions o = short_clip_options(board, work);
   o.constraint_weight = 0;
-  o.log_path = work + "/" + board + ".skflog";
   o.run.elf = SUITKF_LINUX_BOARD;
-  o.run.work_dir = work;
   o.run.timeout_s = 30;
   // A real-time loop: on a loaded machine a board at normal priority misses sample deadlines
   // (the frame is then predicted, and the output is no longer the host board's).
@@ -55,13 +45,7 @@ TEST(SimLinux, TheLinuxBoardProcessLogsEveryFrameAndMatchesTheHostBuild) {
   EXPECT_EQ(linux_run.logged.stream.hello.segment_count, 23);
   EXPECT_GT(linux_run.model_dropouts, 0);
   ASSERT_EQ(linux_run.out_clip.frame_count, linux_run.input.clip.frame_count);
-  double max_deg = 0;
-  for (int f = 0; f < linux_run.out_clip.frame_count; ++f) {
-    const auto a = bvh::global_rotations(linux_run.out_clip, f);
-    const auto b = bvh::global_rotations(host.out_clip, f);
-    for (size_t j = 0; j < a.size(); ++j) max_deg = std::max(max_deg, a[j].angularDistance(b[j]));
-  }
-  max_deg *= 180.0 / M_PI;
+  const double max_deg = max_output_difference_deg(linux_run, host);
   std::printf("linux board vs host board: max %.4f deg; filtered RMS %.3f vs %.3f deg; %.1f s\n",
               max_deg, linux_run.figures.filtered_rms_deg, host.figures.filtered_rms_deg,
               linux_run.board.wall_s);

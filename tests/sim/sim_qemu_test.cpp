@@ -9,24 +9,14 @@
 #include <cmath>
 #include <string>
 
-#include "suitkf/bvh/bvh_pose.hpp"
-#include "suitkf/simrun/simulation.hpp"
+#include "short_clip_run.hpp"
 
 namespace suitkf::simrun {
 namespace {
 
 SimOptions options(const std::string& board, const std::string& work) {
-  SimOptions o;
-  o.input = SUITKF_DATA_DIR "/mocap/cmu/02_03.bvh";
-  o.board = board;
-  o.model = uniform_sensor_model(*log::find_topology("suit23"), sim::SensorModelParams{});
-  std::string error;
-  EXPECT_TRUE(set_suit_sensor_param("noise_deg", "2", &o.model, &error)) << error;
-  EXPECT_TRUE(set_suit_sensor_param("dropout_rate_hz", "0.5", &o.model, &error)) << error;
-  o.seed = 11;
-  o.log_path = work + "/" + board + ".skflog";
+  SimOptions o = short_clip_options(board, work);
   o.run.elf = SUITKF_SIM_IMAGE;
-  o.run.work_dir = work;
   o.run.timeout_s = 100;
   return o;
 }
@@ -44,13 +34,7 @@ TEST(SimQemu, TheImageInQemuLogsEveryFrameAndMatchesTheHostBuild) {
   EXPECT_EQ(qemu.logged.session.bad_frames, 0u);
   EXPECT_GT(qemu.model_dropouts, 0);
   ASSERT_EQ(qemu.out_clip.frame_count, qemu.input.clip.frame_count);
-  double max_deg = 0;
-  for (int f = 0; f < qemu.out_clip.frame_count; ++f) {
-    const auto a = bvh::global_rotations(qemu.out_clip, f);
-    const auto b = bvh::global_rotations(host.out_clip, f);
-    for (size_t j = 0; j < a.size(); ++j) max_deg = std::max(max_deg, a[j].angularDistance(b[j]));
-  }
-  EXPECT_LT(max_deg * 180.0 / M_PI, 0.01);
+  EXPECT_LT(max_output_difference_deg(qemu, host), 0.01);
   EXPECT_NEAR(qemu.figures.filtered_rms_deg, host.figures.filtered_rms_deg, 0.01);
   for (const char* f : {"/mps2-an386.skflog", "/host.skflog", "/qemu-console.txt"})
     ::unlink((std::string(work) + f).c_str());
