@@ -40,11 +40,10 @@ int main() {
   // QEMU test images: QEMU 7.2's STM32F2xx USART model takes bytes from its chardev while the
   // USART is disabled (CR1.UE or RE clear) and drops them, where the MPS2 boards' CMSDK UART
   // leaves them waiting (seen here: a Start sent at once is never seen, one sent 0.1 s later is
-  // acked). The test host sends Start and the sensor stream as soon as QEMU connects, and
-  // start_clocks() spends 100000 reads of QEMU's unimplemented RCC, so the receivers come first.
-  // Once one holds a byte (RXNE) the model takes no more and the rest wait in the socket. Bytes
-  // that arrive before the first instruction runs are still lost: the host side should wait for
-  // the hello (docs/firmware.md). BRR is written for the PLL's clock, which QEMU does not model.
+  // acked). The test host sends Start and the sensor stream once the image's first bytes arrive,
+  // and start_clocks() spends 100000 reads of QEMU's unimplemented RCC, so the receivers come
+  // first. Once one holds a byte (RXNE) the model takes no more and the rest wait in the socket
+  // (docs/firmware.md). BRR is written for the PLL's clock, which QEMU does not model.
   start_usarts();
   g_sensor_uart.set_paced(&g_clock);  // see CmsdkUart::set_paced
   stm32::start_clocks();

@@ -12,6 +12,12 @@ suitkf_add_test(device_loop_test SOURCES device_loop_test.cpp
                 LIBS suitkf_firmware_test_support LABELS unit)
 suitkf_add_test(xbus_bus_source_test SOURCES xbus_bus_source_test.cpp
                 LIBS suitkf_firmware_test_support LABELS unit)
+# The MPS2 sensor UART driver on the host, against a model of QEMU's CMSDK UART (the register
+# accesses go to the test through cortex_m.hpp's host seam).
+suitkf_add_test(cmsdk_uart_test SOURCES cmsdk_uart_test.cpp
+                ${PROJECT_SOURCE_DIR}/boards/common/src/cmsdk_uart.cpp
+                ${PROJECT_SOURCE_DIR}/boards/common/src/systick_clock.cpp
+                LIBS suitkf_firmware_test_support LABELS unit)
 
 if(SUITKF_HOST_TOOLS)
   add_library(suitkf_firmware_host_run STATIC host_run/suit_stream.cpp)

@@ -94,3 +94,31 @@ TEST(LoopOnRecording, ASensorDropoutIsPredictedThenPicksUpAgain) {
 
 }  // namespace
 }  // namespace suitkf::firmware_test
+
+namespace suitkf::firmware_test {
+namespace {
+
+// How many bytes each read of the sensor UART returns depends on the host's load in QEMU (one
+// byte per read under load, up to 32 when idle): the frames must not.
+TEST(LoopOnRecording, PoseFramesDoNotDependOnHowTheBytesAreChunked) {
+  SuitStream stream;
+  std::string error;
+  SuitStreamOptions options;
+  options.frames = 300;
+  options.first_row = 1000;
+  ASSERT_TRUE(make_suit_stream(kRecording, options, &stream, &error)) << error;
+  const std::vector<protocol::PoseFrame> ref = run_host_loop<float>(stream.bytes, 300);
+  for (size_t chunk : {1u, 3u, 7u, 46u, 128u}) {
+    const std::vector<protocol::PoseFrame> got = run_host_loop<float>(stream.bytes, 300, {}, chunk);
+    ASSERT_EQ(got.size(), ref.size()) << "chunk " << chunk;
+    for (size_t f = 0; f < ref.size(); ++f) {
+      for (int i = 0; i < ref[f].segment_count; ++i) {
+        EXPECT_EQ(got[f].segments[i].status, ref[f].segments[i].status)
+            << "chunk " << chunk << " frame " << f << " segment " << i;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace suitkf::firmware_test

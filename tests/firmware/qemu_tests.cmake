@@ -44,3 +44,21 @@ foreach(entry IN LISTS SUITKF_QEMU_BOARDS)
   set_tests_properties(firmware_qemu_${board}_matches_host_on_the_suit_recording PROPERTIES
                        LABELS "qemu" FIXTURES_REQUIRED firmware_image_${board} TIMEOUT 120)
 endforeach()
+
+# Start held back 3 s while the sensor bytes flow: the image's sensor ring is full and its receive
+# interrupt masked when the first frame reads it (verified with the QEMU monitor). A byte that
+# arrived while the first read unmasked it raised no interrupt, and the image waited in WFI for
+# good after one pose frame (issue 8; about 1 run in 30 under load, tests/firmware/cmsdk_uart_test
+# reproduces it deterministically). Its own work directory: its sockets must not meet the other
+# test's.
+if(EXISTS ${PROJECT_SOURCE_DIR}/boards/mps2-an386/board.cpp)
+  set(dir ${CMAKE_BINARY_DIR}/mcu/board-mps2-an386)
+  add_test(NAME firmware_qemu_mps2-an386_with_the_sensor_ring_full_at_start
+           COMMAND firmware_qemu_runner --machine mps2-an386 --board mps2-an386
+                   --elf ${dir}/suitkf-mps2-an386.elf --scalar float
+                   --data ${PROJECT_SOURCE_DIR}/data/suit/qmt_fullbody_16imu_100hz.csv
+                   --frames 30 --first-row 1000 --work ${CMAKE_CURRENT_BINARY_DIR}
+                   --timeout-s 40 --host-delay-ms 3000)
+  set_tests_properties(firmware_qemu_mps2-an386_with_the_sensor_ring_full_at_start PROPERTIES
+                       LABELS "qemu" FIXTURES_REQUIRED firmware_image_mps2-an386 TIMEOUT 60)
+endif()

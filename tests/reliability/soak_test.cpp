@@ -36,10 +36,9 @@ void expect_accounted_at_rate(const SoakReport& r, double seconds) {
   EXPECT_GE(r.episodes, 8u);
 }
 
-// Disabled: fails while XbusBusSource counts a late sample as its sensor's answer (a sensor can
-// stay one instant behind after a byte fault; docs/reliability.md, "Not done"). Run it with
-// --gtest_also_run_disabled_tests.
-TEST(Soak, DISABLED_WithoutConstraintsEveryFaultIsRecoveredWithinASecond) {
+// Fails if XbusBusSource counts a late sample as its sensor's answer (a sensor can stay one
+// instant behind after a byte fault; docs/reliability.md).
+TEST(Soak, WithoutConstraintsEveryFaultIsRecoveredWithinASecond) {
   const SoakReport r = run_soak(short_run(false));
   std::printf("%s", format_soak_text(r).c_str());
   expect_accounted_at_rate(r, 40);
@@ -60,8 +59,8 @@ TEST(Soak, WithTheBoardsSettingsEveryFrameIsAccountedForAndErrorsStayBounded) {
   }
 }
 
-// Disabled for the reason above (a byte fault at 33.8 s takes 6.1 s to recover from).
-TEST(Soak, DISABLED_WithTheBoardsSettingsByteFaultsAreRecoveredWithin2_5s) {
+// The same regression (a byte fault at 33.8 s took 6.1 s to recover from).
+TEST(Soak, WithTheBoardsSettingsByteFaultsAreRecoveredWithin2_5s) {
   const SoakReport r = run_soak(short_run(true));
   for (const EpisodeFigures& e : r.episode_figures) {
     // Byte-level faults cost a sample here and there: back within a degree within 2.5 s.

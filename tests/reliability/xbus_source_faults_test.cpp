@@ -55,9 +55,7 @@ Collected collect_at(XbusBusSource* src, FakeClock* clock, hal::TimeUs instant) 
   return c;
 }
 
-// Disabled: XbusBusSource still counts a late sample (docs/reliability.md, "Not done"); refusing
-// it deadlocked the paced QEMU images. Run with --gtest_also_run_disabled_tests.
-TEST(XbusSourceFaults, DISABLED_ALateSampleDoesNotEndTheInstantBeforeEverySensorAnswered) {
+TEST(XbusSourceFaults, ALateSampleDoesNotEndTheInstantBeforeEverySensorAnswered) {
   // Instant 0: both sensors. Instant 1: sensor 9's sample of instant 0 again (a delayed copy),
   // then both sensors' samples of instant 1. Instant 2: both.
   std::vector<uint8_t> bytes;

@@ -67,6 +67,11 @@ size_t CmsdkUart::pop_and_refill(uint8_t* dst, size_t capacity, bool* overrun) {
     if (!ring_.full()) {
       rx_masked_ = false;
       reg(base_ + kCtrl) = reg(base_ + kCtrl) | kRxInterrupt;
+      // QEMU 7.2's CMSDK UART flags a receive interrupt only for a byte that arrives while it is
+      // enabled, not for one already waiting when it is enabled. A byte that came after the
+      // drain above would wait unsignalled and keep every later one out: the paced image then
+      // waited in WFI for good (issue 8). Drain again, now that any later byte does interrupt.
+      drain_hardware();
     }
   }
   *overrun = overrun_;

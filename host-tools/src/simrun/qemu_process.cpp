@@ -121,11 +121,24 @@ QemuResult run_qemu(const QemuRun& run) {
       if (fd >= 0) ::close(fd);
     return r;
   }
-  std::thread feeder(
-      [&] { write_all(sensor_fd, run.sensor_bytes.data(), run.sensor_bytes.size()); });
-  write_all(host_fd, run.host_bytes.data(), run.host_bytes.size());
   const auto deadline = t0 + std::chrono::seconds(run.timeout_s);
   uint8_t buf[4096];
+  // Nothing is sent before the image's first bytes (its start delimiter and hello, sent once its
+  // UARTs are up): QEMU's STM32F2xx USART drops what arrives before it is enabled, so a Start
+  // sent at once was lost now and then under load (docs/firmware.md). The MPS2 UART holds it.
+  while (r.host_output.empty() && std::chrono::steady_clock::now() < deadline) {
+    pollfd p{host_fd, POLLIN, 0};
+    if (::poll(&p, 1, 200) == 1) {
+      const ssize_t n = ::recv(host_fd, buf, sizeof buf, 0);
+      if (n <= 0) break;  // QEMU exited and closed the socket: the loop below reports it
+      r.host_output.insert(r.host_output.end(), buf, buf + n);
+    }
+  }
+  std::thread feeder(
+      [&] { write_all(sensor_fd, run.sensor_bytes.data(), run.sensor_bytes.size()); });
+  if (run.host_delay_ms > 0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(run.host_delay_ms));
+  write_all(host_fd, run.host_bytes.data(), run.host_bytes.size());
   for (;;) {
     pollfd p{host_fd, POLLIN, 0};
     const int left_ms = static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(

@@ -21,10 +21,10 @@ namespace suitkf::firmware_test {
 template <class S>
 std::vector<protocol::PoseFrame> run_host_loop(
     const std::vector<uint8_t>& sensor_bytes, int frames,
-    const std::vector<protocol::Command>& before_start = {}) {
+    const std::vector<protocol::Command>& before_start = {}, size_t chunk = 32) {
   using namespace suitkf;
   fakes::FakeClock clock;
-  fakes::FakeBytePort port(&clock, sensor_bytes, 32);
+  fakes::FakeBytePort port(&clock, sensor_bytes, chunk);
   fakes::FakeHostLink link;
   firmware::XbusBusSource source(&port, &clock, boards::kSuit, boards::kSuitRateHz);
   static firmware::DeviceLoop<S, boards::kSuitSegments> loop;  // large: not on the stack

@@ -5,6 +5,7 @@
 //   float
 //                        --data data/suit/qmt_fullbody_16imu_100hz.csv [--frames 300]
 //                        [--first-row R] [--work DIR] [--timeout-s 60] [--constraint-weight W]
+//                        [--host-delay-ms D]
 //
 // The input: rows [R, R+frames) of the 16-IMU recording as Xbus MTData2 messages, one per sensor
 // and row, on the image's sensor UART (host_run/suit_stream.hpp); the host sends Start on the
@@ -55,7 +56,7 @@ constexpr double kFixedVsDoubleRmsDeg = 0.5;
 
 struct Args {
   std::string machine, board, elf, scalar, data, work = ".", qemu = "qemu-system-arm";
-  int frames = 300, first_row = 0, timeout_s = 60;
+  int frames = 300, first_row = 0, timeout_s = 60, host_delay_ms = 0;
   float constraint_weight = -1;  // < 0: leave the board's default
 };
 
@@ -82,6 +83,8 @@ bool parse(int argc, char** argv, Args* a) {
       a->first_row = std::atoi(v.c_str());
     else if (k == "--timeout-s")
       a->timeout_s = std::atoi(v.c_str());
+    else if (k == "--host-delay-ms")
+      a->host_delay_ms = std::atoi(v.c_str());
     else if (k == "--constraint-weight")
       a->constraint_weight = std::strtof(v.c_str(), nullptr);
     else
@@ -121,6 +124,11 @@ Comparison compare(const std::vector<const protocol::PoseFrame*>& device,
     const protocol::PoseFrame& d = *device[r];
     const protocol::PoseFrame& h = host[r];
     for (int i = 0; i < d.segment_count; ++i) {
+      if (d.segments[i].status != h.segments[i].status && c.status_mismatches < 5) {
+        // Which frame and segment: a load-dependent difference is otherwise hard to place.
+        std::printf("  status mismatch: frame %d segment %d: device %d, host %d\n", r, i,
+                    static_cast<int>(d.segments[i].status), static_cast<int>(h.segments[i].status));
+      }
       c.status_mismatches += d.segments[i].status != h.segments[i].status;
       c.bit_mismatches += !(d.segments[i] == h.segments[i]);
       const double a = angle_deg(d.segments[i], h.segments[i]);
@@ -153,6 +161,7 @@ int run(const Args& a) {
   q.elf = a.elf;
   q.work_dir = a.work;
   q.timeout_s = a.timeout_s;
+  q.host_delay_ms = a.host_delay_ms;
   q.sensor_bytes = stream.bytes;
   // The explicit end of the stream: the paced image waits for bytes as long as they take.
   q.sensor_bytes.insert(q.sensor_bytes.end(), firmware::kEndOfInput,
@@ -262,7 +271,8 @@ int main(int argc, char** argv) {
   if (!suitkf::firmware_test::parse(argc, argv, &a)) {
     std::fprintf(stderr,
                  "usage: firmware_qemu_runner --machine M --elf IMAGE --scalar float|fixed "
-                 "--data CSV [--frames N] [--first-row R] [--work DIR] [--timeout-s S]\n");
+                 "--data CSV [--frames N] [--first-row R] [--work DIR] [--timeout-s S] "
+                 "[--host-delay-ms D]\n");
     return 2;
   }
   return suitkf::firmware_test::run(a);

@@ -157,13 +157,12 @@ class XbusBusSource final : public hal::SensorSource, public SampleLossCounter {
     return true;
   }
 
-  // Collection ends once every sensor has answered for this instant, each counting once: a
-  // second sample of one sensor ending collection before another sensor's was read would keep that
-  // sensor one instant behind, and stale (found by the soak, docs/reliability.md).
+  // Collection ends once every sensor has answered for this instant, each counting once and only
+  // with a sample of this instant: a second or a late sample of one sensor ending collection
+  // before another sensor's was read would keep that sensor one instant behind, and stale (found
+  // by the soak, docs/reliability.md).
   void count_answer(const hal::SensorSample& h, size_t* fresh) {
-    // Not done (docs/reliability.md): a late sample (of an earlier instant) still counts. Not
-    // counting it fixes the same fault for late samples, but deadlocked the paced QEMU test images
-    // on the real recording; the cause was not found in time.
+    if (h.timestamp_us + half_period_us_ < instant_us_) return;  // late: of an earlier instant
     const uint64_t bit = uint64_t{1} << (h.segment & 63);
     if ((answered_ & bit) != 0) return;
     answered_ |= bit;

@@ -17,6 +17,9 @@ struct QemuRun {
   std::string work_dir;  // for the sockets
   std::vector<uint8_t> sensor_bytes;
   std::vector<uint8_t> host_bytes;  // sent to the host-link UART once connected
+  // Holds the host bytes back this long while the sensor bytes flow, as a loaded machine may:
+  // the image's sensor ring is then full, its interrupt masked, when Start arrives (issue 8).
+  int host_delay_ms = 0;
   int timeout_s = 60;
   // Where QEMU's stdout and stderr (the image's semihosting output) go: "" inherits them.
   std::string console_path;
