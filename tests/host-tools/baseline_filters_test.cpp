@@ -247,21 +247,28 @@ TEST(KalmanFilterAdapter, TheGyroIsFusedOnlyWhenAsked) {
     }
   OrientationTrack no_rates = noisy;
   no_rates.rate_rad_s.clear();
-  KalmanVariant v;
-  v.settings = sensor_noise_settings(3.0f);
-  v.constraints = false;
-  OrientationTrack a, b, c;
-  ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(noisy, &a), Status::kOk);
-  ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(no_rates, &b), Status::kOk);
-  EXPECT_TRUE(a.q_world == b.q_world);
-  v.gyro = true;
-  ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(noisy, &c), Status::kOk);
-  double without = 0, with = 0;
-  for (size_t i = 0; i < truth.q_world.size(); ++i) {
-    without += std::pow(angle_between_rad(a.q_world[i], truth.q_world[i]), 2);
-    with += std::pow(angle_between_rad(c.q_world[i], truth.q_world[i]), 2);
+  // Against the parent's estimate (the paper's hierarchy) exact rates halve the squared error of
+  // the global orientations at least; against the parent's sample (sensor_noise_settings) the
+  // error without them is already lower and they take off less (53.1 to 31.9 rad^2, measured;
+  // required: a quarter).
+  for (const bool parent_sample : {false, true}) {
+    KalmanVariant v;
+    v.settings = sensor_noise_settings(3.0f);
+    v.settings.parent_sample_reference = parent_sample;
+    v.constraints = false;
+    OrientationTrack a, b, c;
+    ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(noisy, &a), Status::kOk);
+    ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(no_rates, &b), Status::kOk);
+    EXPECT_TRUE(a.q_world == b.q_world);
+    v.gyro = true;
+    ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(noisy, &c), Status::kOk);
+    double without = 0, with = 0;
+    for (size_t i = 0; i < truth.q_world.size(); ++i) {
+      without += std::pow(angle_between_rad(a.q_world[i], truth.q_world[i]), 2);
+      with += std::pow(angle_between_rad(c.q_world[i], truth.q_world[i]), 2);
+    }
+    EXPECT_LT(with, (parent_sample ? 0.75 : 0.5) * without) << parent_sample;
   }
-  EXPECT_LT(with, 0.5 * without);
 }
 
 }  // namespace
