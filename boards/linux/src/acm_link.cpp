@@ -38,8 +38,11 @@ void AcmLink::read_loop() {
   while (!stopping()) {
     const ssize_t n = ::read(fd_, buf, sizeof buf);
     if (n > 0) {
-      rx_.append(buf, static_cast<size_t>(n));
+      // Attached first: the loop thread may take these bytes as a new host session at once and
+      // greet it; a hello sent while the link still read as unattached was dropped, and the
+      // CDC-ACM log then had no hello (linux_board_hil, 2 runs in 10).
       set_attached(true);
+      rx_.append(buf, static_cast<size_t>(n));
     } else if (n == 0 || errno != EINTR) {
       pause_ms(20);  // hung up while the gadget is unbound
     }
