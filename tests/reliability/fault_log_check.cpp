@@ -2,9 +2,10 @@
 // through the CAN faults and the USB unplug. Every sequence number from the first frame to the
 // last is in the log or listed as missing (no restart, no duplicate), the logger reconnected by
 // itself (a second "connected" event after a "disconnected" one, and the hello again), the frames
-// missing are exactly the ones the board says it could not send while unplugged (its
-// diagnostics' link drops, at least one), and the board's measured rate stayed within 10 % of
-// RATE_HZ in every diagnostics report. Prints the figures; exit 0 pass, 1 fail, 2 bad usage.
+// missing are the ones the board says it could not send while unplugged (its diagnostics' link
+// drops, at least one) and at most two in flight at the unplug, and the board's measured rate
+// stayed within 10 % of RATE_HZ in every diagnostics report. Prints the figures; exit 0 pass, 1
+// fail, 2 bad usage.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -69,9 +70,14 @@ int main(int argc, char** argv) {
   }
   check(s.diagnostics.size() >= 3, "fewer than 3 diagnostics reports");
   // The frames missing are the ones the board could not send while it was unplugged (its own
-  // count): none was lost on the way.
-  check(s.missed_frames == link_drops, "missed " + std::to_string(s.missed_frames) +
-                                           " but the board dropped " + std::to_string(link_drops));
+  // count), plus at most the frames already written to the endpoint when the UDC was unbound:
+  // write() took them, the unplug lost them, and the board cannot know (seen: 56 missed, 55
+  // dropped, 1 run in 2 fresh-clone CI runs). They are in the log's gap all the same.
+  constexpr uint64_t kInFlightAtUnplug = 2;
+  check(s.missed_frames >= link_drops && s.missed_frames <= link_drops + kInFlightAtUnplug,
+        "missed " + std::to_string(s.missed_frames) + " but the board dropped " +
+            std::to_string(link_drops) + " (at most " + std::to_string(kInFlightAtUnplug) +
+            " more can be in flight at the unplug)");
   check(lo >= 0.9 * rate && hi <= 1.1 * rate, "the board's rate left " + std::to_string(rate) +
                                                   " Hz +-10 %: " + std::to_string(lo) + ".." +
                                                   std::to_string(hi));
