@@ -24,6 +24,7 @@
 #include "host_run/suit_stream.hpp"
 #include "suitkf/boards/suit_definition.hpp"
 #include "suitkf/firmware/end_of_input.hpp"
+#include "suitkf/protocol/pose_angle.hpp"
 #include "suitkf/simrun/qemu_process.hpp"
 
 namespace suitkf::reliability {
@@ -99,19 +100,6 @@ std::vector<uint8_t> faulty_stream(const std::vector<uint8_t>& clean,
     out.insert(out.end(), clean.begin() + m.begin, clean.begin() + m.begin + keep);
   }
   return out;
-}
-
-// Q14 quaternions are unit only to a step: normalised, or equal ones would be a degree apart.
-double angle_deg(const protocol::SegmentPose& a, const protocol::SegmentPose& b) {
-  double d = 0, na = 0, nb = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double x = protocol::from_q14(a.q_world_segment_q14[k]);
-    const double y = protocol::from_q14(b.q_world_segment_q14[k]);
-    d += x * y;
-    na += x * x;
-    nb += y * y;
-  }
-  return 2.0 * std::acos(std::min(1.0, std::fabs(d) / std::sqrt(na * nb))) * 180.0 / M_PI;
 }
 
 bool sensed(int seg) { return boards::kSuitSensorIds[seg] != 0 && seg != 7 && seg != 11; }
@@ -190,7 +178,7 @@ TEST(SensorFaultsQemu, TheImageKeepsEveryFrameFlagsTheHitSegmentsAndCountsTheBad
   for (int f = 0; f < kFrames; ++f) {
     for (int s = 0; s < boards::kSuitSegments; ++s) {
       const protocol::SegmentPose& got = poses[f].segments[s];
-      const double dh = angle_deg(got, host_faulty[f].segments[s]);
+      const double dh = protocol::segment_angle_deg(got, host_faulty[f].segments[s]);
       if (dh > 0.01 && first_differing < 0) first_differing = f;
       image_vs_host = std::max(image_vs_host, dh);
       EXPECT_EQ(got.status, host_faulty[f].segments[s].status) << "frame " << f << " seg " << s;
@@ -208,8 +196,8 @@ TEST(SensorFaultsQemu, TheImageKeepsEveryFrameFlagsTheHitSegmentsAndCountsTheBad
       // Through the byte-level faults (rows 0..39), a segment whose samples all came sits where
       // the clean run has it.
       if (in(f, 0, 40) && !ever_hit[s]) {
-        untouched_vs_clean =
-            std::max(untouched_vs_clean, angle_deg(got, host_clean[f].segments[s]));
+        untouched_vs_clean = std::max(untouched_vs_clean,
+                                      protocol::segment_angle_deg(got, host_clean[f].segments[s]));
       }
     }
   }
@@ -277,7 +265,8 @@ DropoutOutcome run_dropout(const std::vector<int>& segments, float constraint_we
   for (int f = kFrom; f < kRows; ++f) {
     double worst = 0;
     for (int s = 0; s < boards::kSuitSegments; ++s) {
-      worst = std::max(worst, angle_deg(hit[f].segments[s], host_clean[f].segments[s]));
+      worst = std::max(worst,
+                       protocol::segment_angle_deg(hit[f].segments[s], host_clean[f].segments[s]));
       if (in(f, kFrom, kTo) && hit_segment(s)) {
         EXPECT_NE(hit[f].segments[s].status, protocol::SegmentStatus::kFresh) << "frame " << f;
       }

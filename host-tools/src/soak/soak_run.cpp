@@ -18,6 +18,7 @@
 #include "suitkf/log/log_writer.hpp"
 #include "suitkf/log/pose_stream.hpp"
 #include "suitkf/logger/link_session.hpp"
+#include "suitkf/protocol/pose_angle.hpp"
 #include "suitkf/soak/soak_bus.hpp"
 
 namespace suitkf::soak {
@@ -116,19 +117,6 @@ struct Device {
   SoakLink link;
   std::unique_ptr<Loop> loop = std::make_unique<Loop>();  // large: on the heap
 };
-
-double angle_deg(const protocol::SegmentPose& a, const protocol::SegmentPose& b) {
-  double d = 0, na = 0, nb = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double x = protocol::from_q14(a.q_world_segment_q14[k]);
-    const double y = protocol::from_q14(b.q_world_segment_q14[k]);
-    d += x * y;
-    na += x * x;
-    nb += y * y;
-  }
-  const double c = std::fabs(d) / std::sqrt(na * nb);
-  return 2.0 * std::acos(std::min(c, 1.0)) * 180.0 / M_PI;
-}
 
 bool is_dropout(FaultKind k) {
   return k == FaultKind::kDropSegment || k == FaultKind::kDropLimb || k == FaultKind::kDropAll;
@@ -313,7 +301,7 @@ SoakReport run_soak(const SoakOptions& o) {
     double worst = 0;
     for (int s = 0; s < a.segment_count; ++s) {
       if (!o.constraints && (sensed >> s & 1u) == 0) continue;
-      worst = std::max(worst, angle_deg(a.segments[s], b.segments[s]));
+      worst = std::max(worst, protocol::segment_angle_deg(a.segments[s], b.segments[s]));
     }
     tracker.add(j, worst);
     const FaultEpisode* e = bus.episode_at(j);

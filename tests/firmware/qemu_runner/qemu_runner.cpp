@@ -31,6 +31,7 @@
 #include "host_run/suit_stream.hpp"
 #include "suitkf/estimator/fixed_point.hpp"
 #include "suitkf/firmware/end_of_input.hpp"
+#include "suitkf/protocol/pose_angle.hpp"
 #include "suitkf/simrun/qemu_process.hpp"
 
 namespace suitkf::firmware_test {
@@ -95,19 +96,6 @@ bool parse(int argc, char** argv, Args* a) {
          (a->scalar == "float" || a->scalar == "fixed") && a->frames > 0;
 }
 
-double angle_deg(const protocol::SegmentPose& a, const protocol::SegmentPose& b) {
-  double d = 0, na = 0, nb = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double x = protocol::from_q14(a.q_world_segment_q14[k]);
-    const double y = protocol::from_q14(b.q_world_segment_q14[k]);
-    d += x * y;
-    na += x * x;
-    nb += y * y;
-  }
-  const double c = std::fabs(d) / std::sqrt(na * nb);
-  return 2.0 * std::acos(c > 1.0 ? 1.0 : c) * 180.0 / M_PI;
-}
-
 struct Comparison {
   double max_deg = 0, rms_deg = 0;
   int status_mismatches = 0, bit_mismatches = 0;
@@ -131,7 +119,7 @@ Comparison compare(const std::vector<const protocol::PoseFrame*>& device,
       }
       c.status_mismatches += d.segments[i].status != h.segments[i].status;
       c.bit_mismatches += !(d.segments[i] == h.segments[i]);
-      const double a = angle_deg(d.segments[i], h.segments[i]);
+      const double a = protocol::segment_angle_deg(d.segments[i], h.segments[i]);
       c.max_deg = std::max(c.max_deg, a);
       sum2 += a * a;
       seg2[i] += a * a;
