@@ -2,6 +2,7 @@
 suitkf_add_test(rotation_model_test SOURCES rotation_model_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(scalar_update_test SOURCES scalar_update_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(rotation_filter_test SOURCES rotation_filter_test.cpp LIBS suitkf::estimator LABELS unit)
+suitkf_add_test(parent_reference_test SOURCES parent_reference_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(body_model_test SOURCES body_model_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(joint_constraints_test SOURCES joint_constraints_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(estimator_foot_contact_test SOURCES foot_contact_test.cpp LIBS suitkf::estimator LABELS unit)

@@ -429,6 +429,72 @@ TEST(SkeletonFilter, ParentSampleReferenceMeasuresAgainstTheParentsOwnSample) {
   EXPECT_FALSE(FilterSettings{}.parent_sample_reference);
 }
 
+TEST(SkeletonFilter, ParentReferenceBlendMeasuresAgainstTheBlendOfEstimateAndSample) {
+  TwoSegments body;
+  FilterSettings settings;
+  settings.rate_hz = 100;
+  settings.parent_sample_reference = true;
+  settings.parent_reference_blend = true;
+  SkeletonFilter<double, 4> f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  const double r_parent = 2e-3, r_child = 5e-4;
+  ASSERT_EQ(f.set_measurement_uncertainty(0, r_parent), Status::kOk);
+  ASSERT_EQ(f.set_measurement_uncertainty(1, r_child), Status::kOk);
+  const float rate2 = settings.rate_hz * settings.rate_hz;
+  const RotationNoise<double> noise{double(settings.process_noise_quat),
+                                    double(settings.process_noise_rate * rate2), 0.0, 0.0};
+  const double dt = double(1.0f / settings.rate_hz);
+  // The root is a lone filter on its sample either way; the child one fed the blend's reference.
+  RotationFilter<double> root, child;
+  double smallest_weight = 1;
+  for (int k = 0; k < 120; ++k) {
+    FrameInput<double, 4> in = truth_frame(k, 100, false);
+    for (int i = 0; i < 2; ++i)
+      in.sensors[i].q_world_sensor = multiply(
+          in.sensors[i].q_world_sensor,
+          rotation_increment<double>(Vec3<double>(std::sin(1.3 * k + i), std::cos(0.7 * k + 2 * i),
+                                                  std::sin(2.1 * k - i)) *
+                                     0.02));
+    const bool parent_missing = k >= 60 && k < 70;
+    if (parent_missing) in.sensors[0].flags = 0;
+    f.step(in);
+    const Quat<double> m_parent = normalized(in.sensors[0].q_world_sensor);
+    const Quat<double> m_child = normalized(in.sensors[1].q_world_sensor);
+    ParentSample<double> parent{m_parent, 0.0, 1.0};
+    if (k == 0) {
+      root.reset(m_parent, r_parent, double(settings.initial_rate_variance));
+    } else {
+      root.predict(noise, dt);
+      parent.prior_variance = root.quaternion_variance();
+      parent.gain = parent.prior_variance / (parent.prior_variance + r_parent);
+      if (!parent_missing) root.update_quaternion(m_parent, r_parent);
+    }
+    ASSERT_LT(angle_between_rad(f.q_world_segment(0), root.quaternion()), 1e-12) << k;
+    if (k == 0) {
+      // A fresh start takes the sample as its reference.
+      child.reset(multiply(conjugate(m_parent), m_child), r_child + r_parent,
+                  double(settings.initial_rate_variance));
+    } else {
+      child.predict(noise, dt);
+      Quat<double> reference = root.quaternion();
+      double r = r_child;
+      if (!parent_missing) {
+        const ParentReference<double> b = blended_parent_reference(
+            root.quaternion(), parent, r_parent, child.quaternion_variance(), r_child);
+        reference = b.q_world;
+        r = b.variance;
+        smallest_weight = std::min(smallest_weight, double(b.sample_weight));
+      }
+      child.update_quaternion(multiply(conjugate(reference), m_child), r);
+    }
+    ASSERT_LT(angle_between_rad(f.q_parent_segment(1), child.quaternion()), 1e-12) << k;
+    ASSERT_LT((f.rate_rad_s(1) - child.rate()).norm(), 1e-9) << k;
+  }
+  EXPECT_LT(smallest_weight, 0.95);  // the blend is not the sample alone
+  EXPECT_TRUE(sensor_noise_settings(1.0f).parent_reference_blend);
+  EXPECT_FALSE(FilterSettings{}.parent_reference_blend);
+}
+
 TEST(SkeletonFilter, PerSegmentUncertaintyIsAKnobOfThatSegmentOnly) {
   TwoSegments body;
   SkeletonFilter<double, 4> f;

@@ -248,13 +248,16 @@ TEST(KalmanFilterAdapter, TheGyroIsFusedOnlyWhenAsked) {
   OrientationTrack no_rates = noisy;
   no_rates.rate_rad_s.clear();
   // Against the parent's estimate (the paper's hierarchy) exact rates halve the squared error of
-  // the global orientations at least; against the parent's sample (sensor_noise_settings) the
-  // error without them is already lower and they take off less (53.1 to 31.9 rad^2, measured;
-  // required: a quarter).
-  for (const bool parent_sample : {false, true}) {
+  // the global orientations at least; against the parent's sample the error without them is
+  // already lower and they take off less (53.1 to 31.9 rad^2, measured; required: a quarter);
+  // against the blend of the two (sensor_noise_settings) lower still and they take off a fifth
+  // (28.3 to 22.3, measured; required: a tenth).
+  enum Reference { kEstimate, kSample, kBlend };
+  for (const Reference reference : {kEstimate, kSample, kBlend}) {
     KalmanVariant v;
     v.settings = sensor_noise_settings(3.0f);
-    v.settings.parent_sample_reference = parent_sample;
+    v.settings.parent_sample_reference = reference != kEstimate;
+    v.settings.parent_reference_blend = reference == kBlend;
     v.constraints = false;
     OrientationTrack a, b, c;
     ASSERT_EQ(KalmanFilter(model.get(), v, "ours").run(noisy, &a), Status::kOk);
@@ -267,7 +270,8 @@ TEST(KalmanFilterAdapter, TheGyroIsFusedOnlyWhenAsked) {
       without += std::pow(angle_between_rad(a.q_world[i], truth.q_world[i]), 2);
       with += std::pow(angle_between_rad(c.q_world[i], truth.q_world[i]), 2);
     }
-    EXPECT_LT(with, (parent_sample ? 0.75 : 0.5) * without) << parent_sample;
+    const double required[] = {0.5, 0.75, 0.9};
+    EXPECT_LT(with, required[reference] * without) << reference << ": " << with << " " << without;
   }
 }
 

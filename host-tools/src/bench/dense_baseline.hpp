@@ -46,6 +46,7 @@ class DenseRotationFilter {
   void renormalise() { x_.template head<4>() = normalized(quaternion()); }
 
   Quat<S> quaternion() const { return x_.template head<4>(); }
+  S quaternion_variance() const { return (P_(0, 0) + P_(1, 1) + P_(2, 2) + P_(3, 3)) * S(0.25f); }
   Vec3<S> rate() const { return x_.template tail<3>(); }
   const Mat7& covariance() const { return P_; }
 

@@ -2,6 +2,7 @@
 // Butterworth, on the CMU clips with simulated sensor noise and on the real suit recording
 // (docs/results.md, "Accuracy against the filters people use").
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -14,23 +15,38 @@
 
 namespace suitkf::cli {
 
+namespace {
+constexpr const char* kUsage =
+    "usage: suitkf bench accuracy [--json] [--quick] [--seed N] [--out DIR] [--data DIR]\n";
+}  // namespace
+
 int run_bench_accuracy(int argc, char** argv) {
   Args args(argc, argv);
   std::string error;
-  std::optional<std::string> out_dir, data_dir;
+  std::optional<std::string> out_dir, data_dir, seed;
   if (!args.take_value("--out", &out_dir, &error) ||
-      !args.take_value("--data", &data_dir, &error)) {
+      !args.take_value("--data", &data_dir, &error) || !args.take_value("--seed", &seed, &error)) {
     std::fprintf(stderr, "suitkf bench accuracy: %s\n", error.c_str());
     return 2;
   }
   const bool json = args.take_flag("--json"), quick = args.take_flag("--quick");
   std::vector<std::string> rest;
   if (!args.positionals(&rest, &error) || !rest.empty()) {
-    std::fputs("usage: suitkf bench accuracy [--json] [--quick] [--out DIR] [--data DIR]\n",
-               stderr);
+    std::fputs(kUsage, stderr);
     return 2;
   }
   evaluation::AccuracyOptions o;
+  if (seed) {
+    // The sensor noise's draw: the default 1 is what docs/results.md quotes; others show how much
+    // the figures depend on it.
+    char* end = nullptr;
+    o.seed = std::strtoull(seed->c_str(), &end, 10);
+    if (seed->empty() || *end != '\0') {
+      std::fprintf(stderr, "suitkf bench accuracy: --seed wants a whole number, not '%s'\n%s",
+                   seed->c_str(), kUsage);
+      return 2;
+    }
+  }
   o.data_dir = data_dir.value_or(SUITKF_DATA_DIR);
   o.quick = quick;
   evaluation::AccuracyReport report;

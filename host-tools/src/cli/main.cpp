@@ -15,7 +15,7 @@ constexpr const char* kUsage =
     "                          the paper's figures 4-6 (SVG) and the constraint figures\n"
     "  bench estimator [--json] [--frames N]\n"
     "                          measure the estimator against dense and monolithic baselines\n"
-    "  bench accuracy [--json] [--quick] [--out DIR]\n"
+    "  bench accuracy [--json] [--quick] [--seed N] [--out DIR]\n"
     "                          our filter against One Euro, SLERP and Butterworth on real clips\n"
     "  bench firmware [--json] [--frames N]\n"
     "                          instructions per frame of the firmware filter, counted in QEMU\n"

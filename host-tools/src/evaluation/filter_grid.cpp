@@ -47,7 +47,9 @@ std::string describe(const FilterSettings& s) {
   if (s.process_noise_speed_rad_s > 0)
     out += fmt(", Q %.3g x (1 + (|w| / %g rad/s)^2)", s.process_noise_rate,
                s.process_noise_speed_rad_s);
-  if (s.parent_sample_reference) out += ", parent's sample";
+  if (s.parent_sample_reference)
+    out += s.parent_reference_blend ? ", parent's sample blended with its estimate"
+                                    : ", parent's sample";
   return out;
 }
 
@@ -121,7 +123,7 @@ std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s
   g.push_back(shipped_setting(Family::kOursShipped));
   // With the gyro the parent's estimate is far better than its sample: the gyro row takes the
   // relative measurement against the estimate (with the sample: 2.633 degrees at 3 degrees of
-  // noise against 1.7, measured).
+  // noise against 1.7, measured; with the blend of the two 2.345, its arms at 3.0, not analysed).
   FilterSettings gyro = derived;
   gyro.parent_sample_reference = false;
   g.push_back(ours(Family::kOursGyro, gyro, "from the noise: " + describe(gyro), true));

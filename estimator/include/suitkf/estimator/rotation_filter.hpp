@@ -116,6 +116,8 @@ class RotationFilter {
   void renormalise() { x_.template head<4>() = normalized(quaternion()); }
 
   Quat<S> quaternion() const { return x_.template head<4>(); }
+  // The quaternion's variance per component, tr(P_qq) / 4 (the diagonal is kept in every storage).
+  S quaternion_variance() const { return (P_(0, 0) + P_(1, 1) + P_(2, 2) + P_(3, 3)) * S(0.25f); }
   Vec3<S> rate() const { return x_.template segment<3>(4); }
   Vec7<S> state() const { return x_.template head<7>(); }
   Mat7<S> covariance() const {

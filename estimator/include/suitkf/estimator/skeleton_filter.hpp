@@ -13,6 +13,7 @@
 #include "suitkf/estimator/body_model.hpp"
 #include "suitkf/estimator/constraint_table.hpp"
 #include "suitkf/estimator/foot_contact.hpp"
+#include "suitkf/estimator/parent_reference.hpp"
 #include "suitkf/estimator/rotation_filter.hpp"
 #include "suitkf/estimator/translation_filter.hpp"
 
@@ -79,6 +80,11 @@ struct FilterSettings {
   // global orientations are composed from the estimates either way. On the CMU clips it lowers the
   // joint-angle error by 15 % at 1 and 3 degrees of sensor noise (docs/results.md).
   bool parent_sample_reference = false;
+  // With parent_sample_reference: the reference is the blend of the parent's estimate and sample
+  // that leaves the least error in the joint angle, from the two filters' variances
+  // (parent_reference.hpp), instead of the sample alone. The sample's white error counts twice in
+  // the joint angle, the estimate's slow error once; the blend weighs the one against the other.
+  bool parent_reference_blend = false;
 };
 
 // Settings for a sensor of the stated white orientation noise (degrees, standard deviation per
@@ -87,7 +93,8 @@ struct FilterSettings {
 // e/2: (noise/2)^2, times kNoiseUncertaintyFactor), the outlier gate is on, and the rate's
 // process noise is that of human motion (small at rest, growing with the joint's speed), the same
 // at every noise level; each relative measurement is taken against the parent's own sample, so
-// that its variance is the two sensors' (parent_sample_reference).
+// that its variance is the two sensors', blended with the parent's estimate by their variances
+// (parent_sample_reference, parent_reference_blend).
 // 0 degrees: uncertainty 0 (the input reproduced) and no gate.
 constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings base = {}) {
   const float noise_rad = noise_deg * 0.017453292519943295f;
@@ -96,6 +103,7 @@ constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings b
   base.process_noise_speed_rad_s = kHumanMotionSpeedRadS;
   base.outlier_gate = noise_deg > 0.0f ? kDefaultOutlierGate : 0.0f;
   base.parent_sample_reference = true;
+  base.parent_reference_blend = true;
   return base;
 }
 
@@ -168,6 +176,7 @@ class SkeletonFilter {
     reacquire_frames_ = settings.outlier_reacquire_frames;
     speed_on_ = settings.process_noise_speed_rad_s > 0.0f;
     parent_sample_ = settings.parent_sample_reference;
+    blend_ = settings.parent_sample_reference && settings.parent_reference_blend;
     if (speed_on_) {
       const float w0 = settings.process_noise_speed_rad_s;
       inv_speed2_ = S(1.0f / (w0 * w0));
@@ -208,7 +217,7 @@ class SkeletonFilter {
   void step(const FrameInput<S, N>& in) {
     // Each segment's accepted global orientation of this frame (parent_sample_reference), on the
     // stack: the filter object stays within its 8 KiB.
-    Quat<S> sampled[N];
+    ParentSample<S> sampled[N];
     for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled);
     step_translation(in);
   }
@@ -302,7 +311,7 @@ class SkeletonFilter {
     }
   }
 
-  void step_segment(int i, const SensorSample<S>& sample, Quat<S>* sampled) {
+  void step_segment(int i, const SensorSample<S>& sample, ParentSample<S>* sampled) {
     const int16_t parent = model_->segments[i].parent;
     if (parent == kNoParent) {
       step_segment_impl(i, sample, quat_identity<S>(), Vec3<S>::Zero(), nullptr, S(0), &sampled[i]);
@@ -329,8 +338,8 @@ class SkeletonFilter {
   // relative measurement (parent_sample_reference) and its uncertainty, added to this segment's;
   // the segment's own accepted global orientation is written to *sampled (if not null).
   void step_segment_impl(int i, const SensorSample<S>& sample, const Quat<S>& q_world_parent,
-                         const Vec3<S>& parent_rate, const Quat<S>* parent_sample,
-                         S parent_uncertainty, Quat<S>* sampled) {
+                         const Vec3<S>& parent_rate, const ParentSample<S>* parent_sample,
+                         S parent_uncertainty, ParentSample<S>* sampled) {
     const Segment& seg = model_->segments[i];
     const bool is_root = seg.parent == kNoParent;
     SegmentFilter& f = rotation_[i];
@@ -346,14 +355,31 @@ class SkeletonFilter {
       }
     }
     report.status = check(seg, sample);
+    // The blend needs this segment's prior variance, for its own reference and its children's.
+    const S prior_variance = blend_ && report.initialized ? f.quaternion_variance() : S(0);
     if (report.status == SampleStatus::kUpdated) {
       const Quat<S> q_world_sensor = normalized(sample.q_world_sensor);
       const Quat<S> q_world_segment =
           mounted_identity_[i] ? q_world_sensor : multiply(q_world_sensor, q_sensor_segment_[i]);
-      const Quat<S>& reference = parent_sample != nullptr ? *parent_sample : q_world_parent;
+      Quat<S> reference = q_world_parent;
+      S r = uncertainty_[i];
+      if (parent_sample != nullptr && blend_ && report.initialized) {
+        const ParentReference<S> b = blended_parent_reference(
+            q_world_parent, *parent_sample, parent_uncertainty, prior_variance, r);
+        reference = b.q_world;
+        r = b.variance;
+      } else if (parent_sample != nullptr) {
+        reference = parent_sample->q_world;
+        r += parent_uncertainty;
+      }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
-      const S r = parent_sample != nullptr ? uncertainty_[i] + parent_uncertainty : uncertainty_[i];
-      if (sampled != nullptr) *sampled = q_world_segment;
+      if (sampled != nullptr) {
+        // The gain this update gives the sample; a fresh start's posterior is the sample itself.
+        S gain = S(1);
+        const S denominator = prior_variance + r;
+        if (blend_ && report.initialized && denominator > S(0)) gain = prior_variance / denominator;
+        *sampled = ParentSample<S>{q_world_segment, prior_variance, gain};
+      }
       const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
       const Gate gate = report.initialized ? gate_check(f, z, r, report) : kPass;
       if (!report.initialized || gate == kReacquire) {
@@ -460,6 +486,7 @@ class SkeletonFilter {
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
   bool speed_on_ = false;
   bool parent_sample_ = false;  // parent_sample_reference
+  bool blend_ = false;          // parent_reference_blend (with parent_sample_reference)
   S inv_speed2_ = S(0);         // 1 / speed^2
   S max_speed2_ = S(0);         // (cap speed)^2, (rad/s)^2
   SegmentFilter rotation_[N];
