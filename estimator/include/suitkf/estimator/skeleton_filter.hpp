@@ -374,11 +374,14 @@ class SkeletonFilter {
       }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
       if (sampled != nullptr) {
-        // The gain this update gives the sample; a fresh start's posterior is the sample itself.
-        S gain = S(1);
-        const S denominator = prior_variance + r;
-        if (blend_ && report.initialized && denominator > S(0)) gain = prior_variance / denominator;
-        *sampled = ParentSample<S>{q_world_segment, prior_variance, gain};
+        sampled->q_world = q_world_segment;
+        if (blend_) {
+          // The gain this update gives the sample; a fresh start's posterior is the sample itself.
+          const S denominator = prior_variance + r;
+          sampled->prior_variance = prior_variance;
+          sampled->gain =
+              report.initialized && denominator > S(0) ? prior_variance / denominator : S(1);
+        }
       }
       const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
       const Gate gate = report.initialized ? gate_check(f, z, r, report) : kPass;
