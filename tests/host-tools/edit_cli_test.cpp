@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/bvh/bvh_pose.hpp"
@@ -188,6 +190,35 @@ TEST(BenchCli, EstimatorBenchmarkPrintsOneJsonObjectWithEveryVariant) {
                           "\"monolithic\"", "\"segment_updates_per_s\"", "\"state_bytes_float\""})
     EXPECT_NE(r.output.find(key), std::string::npos) << key;
   EXPECT_EQ(r.output.front(), '{');
+}
+
+// The noise-derived setting's jitter at each noise level, in the JSON's order.
+std::vector<double> causal_jitters(const std::string& json) {
+  std::vector<double> out;
+  const std::string key = "\"causal_jitter_deg_s2\":";
+  for (size_t at = json.find(key); at != std::string::npos; at = json.find(key, at + 1))
+    out.push_back(std::strtod(json.c_str() + at + key.size(), nullptr));
+  return out;
+}
+
+TEST(BenchCli, AccuracyUncertaintyFactorSmoothsOursAndBadNumbersExitWith2) {
+  const CliRun base = run_cli("bench accuracy --quick --json --out " + testing::TempDir());
+  const CliRun wide =
+      run_cli("bench accuracy --quick --json --uncertainty-factor 30 --out " + testing::TempDir());
+  ASSERT_EQ(base.exit_code, 0) << base.output;
+  ASSERT_EQ(wide.exit_code, 0) << wide.output;
+  const std::vector<double> a = causal_jitters(base.output), b = causal_jitters(wide.output);
+  ASSERT_EQ(a.size(), 2u) << base.output.substr(0, 400);
+  ASSERT_EQ(b.size(), 2u);
+  // Three times the uncertainty smooths more at both noise levels.
+  EXPECT_LT(b[0], a[0]);
+  EXPECT_LT(b[1], a[1]);
+  for (const char* bad : {"--seed x", "--seed -1", "--seed 1.5", "--uncertainty-factor 0",
+                          "--uncertainty-factor -3", "--uncertainty-factor 2x"}) {
+    const CliRun r = run_cli(std::string("bench accuracy --quick ") + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.output.find("usage: suitkf bench accuracy"), std::string::npos) << bad;
+  }
 }
 
 }  // namespace

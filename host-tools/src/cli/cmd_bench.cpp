@@ -26,7 +26,8 @@ int run_bench(int argc, char** argv) {
 #endif
   std::fputs(
       "usage: suitkf bench estimator [--json] [--frames N]\n"
-      "       suitkf bench accuracy [--json] [--quick] [--seed N] [--out DIR] [--data DIR]\n"
+      "       suitkf bench accuracy [--json] [--quick] [--seed N] [--uncertainty-factor F]\n"
+      "                             [--out DIR] [--data DIR]\n"
       "       suitkf bench firmware [--json] [--frames N] [--warmup W] [--first-row R] "
       "[--no-build]\n"
       "       suitkf bench soak [--hours H | --seconds S] [--rate HZ] [--seed N] [--json]\n"

@@ -17,15 +17,25 @@ namespace suitkf::cli {
 
 namespace {
 constexpr const char* kUsage =
-    "usage: suitkf bench accuracy [--json] [--quick] [--seed N] [--out DIR] [--data DIR]\n";
+    "usage: suitkf bench accuracy [--json] [--quick] [--seed N] [--uncertainty-factor F]\n"
+    "                             [--out DIR] [--data DIR]\n";
+
+// `text` whole as a whole number (`whole`) or as a positive number; false otherwise.
+bool parse_number(const std::string& text, bool whole, double* out) {
+  char* end = nullptr;
+  *out = whole ? double(std::strtoull(text.c_str(), &end, 10)) : std::strtod(text.c_str(), &end);
+  const bool digits_only = text.find_first_not_of("0123456789") == std::string::npos;
+  return !text.empty() && *end == '\0' && (whole ? digits_only : *out > 0);
+}
 }  // namespace
 
 int run_bench_accuracy(int argc, char** argv) {
   Args args(argc, argv);
   std::string error;
-  std::optional<std::string> out_dir, data_dir, seed;
+  std::optional<std::string> out_dir, data_dir, seed, factor;
   if (!args.take_value("--out", &out_dir, &error) ||
-      !args.take_value("--data", &data_dir, &error) || !args.take_value("--seed", &seed, &error)) {
+      !args.take_value("--data", &data_dir, &error) || !args.take_value("--seed", &seed, &error) ||
+      !args.take_value("--uncertainty-factor", &factor, &error)) {
     std::fprintf(stderr, "suitkf bench accuracy: %s\n", error.c_str());
     return 2;
   }
@@ -36,16 +46,28 @@ int run_bench_accuracy(int argc, char** argv) {
     return 2;
   }
   evaluation::AccuracyOptions o;
+  double number = 0;
   if (seed) {
     // The sensor noise's draw: the default 1 is what docs/results.md quotes; others show how much
     // the figures depend on it.
-    char* end = nullptr;
-    o.seed = std::strtoull(seed->c_str(), &end, 10);
-    if (seed->empty() || *end != '\0') {
+    if (!parse_number(*seed, true, &number)) {
       std::fprintf(stderr, "suitkf bench accuracy: --seed wants a whole number, not '%s'\n%s",
                    seed->c_str(), kUsage);
       return 2;
     }
+    o.seed = uint64_t(std::strtoull(seed->c_str(), nullptr, 10));
+  }
+  if (factor) {
+    // Ours' uncertainty in multiples of the sensor's variance (kNoiseUncertaintyFactor, 10, by
+    // default): the scan of docs/results.md. The baselines' grids do not depend on it.
+    if (!parse_number(*factor, false, &number)) {
+      std::fprintf(stderr,
+                   "suitkf bench accuracy: --uncertainty-factor wants a positive number, not "
+                   "'%s'\n%s",
+                   factor->c_str(), kUsage);
+      return 2;
+    }
+    o.uncertainty_factor = float(number);
   }
   o.data_dir = data_dir.value_or(SUITKF_DATA_DIR);
   o.quick = quick;

@@ -75,6 +75,8 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
               const AccuracySums& truth, NoiseResult* out, SuitPicks* picks) {
   std::map<Family, Curve> curves;
   AccuracyFigures ours{}, smoother{}, unconstrained{}, raw{}, authors{}, shipped{}, gyro{};
+  AccuracyFigures sample_only{}, parent_estimate{};
+  std::string sample_params, estimate_params;
   std::string ours_params, shipped_params;
   for (size_t s = 0; s < grid.size(); ++s) {
     const AccuracyFigures f = summarize(sums[s]);
@@ -88,6 +90,9 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
     if (grid[s].family == Family::kOursGyro && grid[s].is_default) gyro = f;
     if (grid[s].family == Family::kOursSmoother && grid[s].is_default) smoother = f;
     if (grid[s].family == Family::kOursUnconstrained) unconstrained = f;
+    if (grid[s].family == Family::kOursSampleOnly) sample_only = f, sample_params = grid[s].params;
+    if (grid[s].family == Family::kOursParentEstimate)
+      parent_estimate = f, estimate_params = grid[s].params;
     if (grid[s].family == Family::kRaw) raw = f;
     if (grid[s].family == Family::kOneEuroAuthors) authors = f;
   }
@@ -109,6 +114,14 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   r.push_back(row("ours, constraints off", ours_params, true, unconstrained));
   r.push_back(row("ours, causal (from the noise)", ours_params + ", constraints, contact auto",
                   true, ours));
+  // The reference ablations, each against One Euro at its own jitter.
+  const ResultRow oe_sample = at(oe, sample_only.jitter_deg_s2, " @ the no-blend row's jitter");
+  r.push_back(oe_sample);
+  r.push_back(row(family_name(Family::kOursSampleOnly), sample_params, true, sample_only));
+  const ResultRow oe_estimate = at(oe, parent_estimate.jitter_deg_s2, " @ the paper row's jitter");
+  r.push_back(oe_estimate);
+  r.push_back(
+      row(family_name(Family::kOursParentEstimate), estimate_params, true, parent_estimate));
   const ResultRow oe_shipped = at(oe, shipped.jitter_deg_s2, " @ the shipped defaults' jitter");
   r.push_back(oe_shipped);
   r.push_back(row("ours, causal, shipped defaults", shipped_params, true, shipped));
@@ -128,6 +141,10 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   out->shipped_jitter = shipped.jitter_deg_s2;
   out->gyro_vs_one_euro_pct = gain_pct(gyro.error_deg[kAll], oe_gyro.fig.error_deg[kAll]);
   out->shipped_vs_one_euro_pct = gain_pct(shipped.error_deg[kAll], oe_shipped.fig.error_deg[kAll]);
+  out->sample_only_vs_one_euro_pct =
+      gain_pct(sample_only.error_deg[kAll], oe_sample.fig.error_deg[kAll]);
+  out->parent_estimate_vs_one_euro_pct =
+      gain_pct(parent_estimate.error_deg[kAll], oe_estimate.fig.error_deg[kAll]);
   out->smoother_vs_one_euro_pct =
       gain_pct(smoother.error_deg[kAll], oe_offline.fig.error_deg[kAll]);
   // The DOF goal against every baseline row (not ours, not the truth).
@@ -165,7 +182,7 @@ bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string*
   bool first = true;
   for (const NoiseLevel& noise : default_noise_levels()) {
     const std::vector<FilterSetting> grid =
-        filter_grid(noise.params.noise_deg, noise.params.gyro_noise_rad_s);
+        filter_grid(noise.params.noise_deg, noise.params.gyro_noise_rad_s, o.uncertainty_factor);
     if (first) suit_grid = grid;
     std::vector<AccuracySums> sums;
     AccuracySums truth;

@@ -38,7 +38,9 @@ std::string color_of(const std::string& filter) {
       {"ours, causal", "#000000"},
       {"ours, causal, shipped defaults", "#bcbd22"},
       {"ours, causal, with the sensors' gyro", "#17becf"},
-      {"ours, RTS smoother", "#d62728"}};
+      {"ours, RTS smoother", "#d62728"},
+      {"ours, parent's sample, no blend", "#e377c2"},
+      {"ours, parent's estimate (the paper)", "#aec7e8"}};
   for (const auto& [name, color] : colors)
     if (filter == name) return color;
   return "";
@@ -83,6 +85,11 @@ void print_accuracy_text(const AccuracyReport& r, std::FILE* out) {
         "shipped defaults: %s at theirs\n",
         below(n.gyro_vs_one_euro_pct).c_str(), met(n.gyro_vs_one_euro_pct >= 30),
         below(n.shipped_vs_one_euro_pct).c_str());
+    std::fprintf(out,
+                 "       reference ablations: parent's sample without the blend %s at its jitter; "
+                 "parent's estimate (the paper) %s at its\n",
+                 below(n.sample_only_vs_one_euro_pct).c_str(),
+                 below(n.parent_estimate_vs_one_euro_pct).c_str());
   }
   std::fprintf(out, "\n== real 16-IMU suit recording, %d frames at 100 Hz (no ground truth)\n",
                r.suit_frames);
@@ -108,13 +115,16 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
                  "\"smoother_vs_one_euro_pct\": %s, \"dof_vs_baselines_pct\": %s, "
                  "\"smoother_dof_vs_baselines_pct\": %s, \"gyro_jitter_deg_s2\": %s, "
                  "\"gyro_vs_one_euro_pct\": %s, \"shipped_jitter_deg_s2\": %s, "
-                 "\"shipped_vs_one_euro_pct\": %s, \"rows\": [",
+                 "\"shipped_vs_one_euro_pct\": %s, \"sample_only_vs_one_euro_pct\": %s, "
+                 "\"parent_estimate_vs_one_euro_pct\": %s, \"rows\": [",
                  k ? ", " : "", n.noise.c_str(), num(n.causal_jitter, 1).c_str(),
                  num(n.smoother_jitter, 1).c_str(), num(n.causal_vs_one_euro_pct, 2).c_str(),
                  num(n.smoother_vs_one_euro_pct, 2).c_str(), num(n.dof_vs_baselines_pct, 2).c_str(),
                  num(n.smoother_dof_vs_baselines_pct, 2).c_str(), num(n.gyro_jitter, 1).c_str(),
                  num(n.gyro_vs_one_euro_pct, 2).c_str(), num(n.shipped_jitter, 1).c_str(),
-                 num(n.shipped_vs_one_euro_pct, 2).c_str());
+                 num(n.shipped_vs_one_euro_pct, 2).c_str(),
+                 num(n.sample_only_vs_one_euro_pct, 2).c_str(),
+                 num(n.parent_estimate_vs_one_euro_pct, 2).c_str());
     for (size_t i = 0; i < n.rows.size(); ++i) {
       const ResultRow& row = n.rows[i];
       const AccuracyFigures& f = row.fig;

@@ -77,6 +77,10 @@ const char* family_name(Family f) {
       return "ours, causal, with the sensors' gyro";
     case Family::kOursSmoother:
       return "ours, RTS smoother";
+    case Family::kOursSampleOnly:
+      return "ours, parent's sample, no blend";
+    case Family::kOursParentEstimate:
+      return "ours, parent's estimate (the paper)";
   }
   return "?";
 }
@@ -86,7 +90,8 @@ FilterSetting shipped_setting(Family family) {
               ContactSettings{}.uncertainty_m2);
 }
 
-std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s) {
+std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s,
+                                       float uncertainty_factor) {
   std::vector<FilterSetting> g;
   g.push_back({Family::kRaw, "-", false,
                [](auto*, const auto&) { return std::make_unique<baselines::RawInput>(); }});
@@ -110,10 +115,21 @@ std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s
                  }});
   // Ours from the sensors' stated noise, the same rule at every noise level.
   FilterSettings derived = sensor_noise_settings(float(noise_deg));
+  if (uncertainty_factor > 0)
+    derived.measurement_uncertainty *= uncertainty_factor / kNoiseUncertaintyFactor;
   derived.gyro_noise_rad_s = float(gyro_noise_rad_s);
   const std::string d = "from the noise: " + describe(derived);
   g.push_back(ours(Family::kOursUnconstrained, derived, d, false));
   g.push_back(ours(Family::kOurs, derived, d, true));
+  // Ablations of the relative measurement's reference (parent_reference.hpp).
+  FilterSettings sample_only = derived;
+  sample_only.parent_reference_blend = false;
+  g.push_back(
+      ours(Family::kOursSampleOnly, sample_only, "from the noise: " + describe(sample_only), true));
+  FilterSettings parent_estimate = derived;
+  parent_estimate.parent_sample_reference = false;
+  g.push_back(ours(Family::kOursParentEstimate, parent_estimate,
+                   "from the noise: " + describe(parent_estimate), true));
   // The sweep for the plot and the front: the uncertainty from a tenth to 30 times the derived.
   for (float k : {0.1f, 0.3f, 3.0f, 10.0f, 30.0f}) {
     FilterSettings s = derived;

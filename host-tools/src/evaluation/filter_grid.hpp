@@ -22,6 +22,8 @@ enum class Family {
   kOurs,
   kOursShipped,
   kOursGyro,
+  kOursSampleOnly,      // ablation: the parent's sample as the reference, not blended
+  kOursParentEstimate,  // ablation: the parent's estimate as the reference (the paper)
   kOursSmoother
 };
 const char* family_name(Family f);
@@ -39,7 +41,9 @@ struct FilterSetting {
 // Every setting for sensors of `noise_deg` white noise and `gyro_noise_rad_s` gyro noise: the
 // baselines' grids do not depend on it; ours is set from it as a user would from a datasheet
 // (sensor_noise_settings), with a sweep of the uncertainty around it for the plot.
-std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s);
+// `uncertainty_factor` (0: kNoiseUncertaintyFactor) replaces the factor of the noise-derived rows.
+std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s,
+                                       float uncertainty_factor = 0);
 
 // Ours (kOurs, kOursUnconstrained or kOursSmoother) with the shipped defaults (uncertainty
 // 0.005, no gate): the real suit recording's sensors have no stated noise or calibration.

@@ -17,6 +17,9 @@ struct AccuracyOptions {
   std::string data_dir;
   bool quick = false;  // one clip (the walk 02_01), the same grids
   uint64_t seed = 1;
+  // Ours' uncertainty is this many times the sensor's variance (kNoiseUncertaintyFactor by
+  // default), at every noise level: the scan in docs/results.md.
+  float uncertainty_factor = 0;  // 0: kNoiseUncertaintyFactor
 };
 
 struct ResultRow {
@@ -45,6 +48,9 @@ struct NoiseResult {
   // the DOF violation below the lowest of every baseline row.
   double causal_vs_one_euro_pct = 0, smoother_vs_one_euro_pct = 0;
   double gyro_vs_one_euro_pct = 0, shipped_vs_one_euro_pct = 0;  // each at its own jitter
+  // The reference ablations, each at its own jitter: the parent's sample without the blend, the
+  // parent's estimate (the paper's hierarchy).
+  double sample_only_vs_one_euro_pct = 0, parent_estimate_vs_one_euro_pct = 0;
   double dof_vs_baselines_pct = 0, smoother_dof_vs_baselines_pct = 0;
 };
 
