@@ -22,6 +22,7 @@
 #include "suitkf/estimator/topologies/suit23_joints.hpp"
 #include "suitkf/io/gyro_alignment.hpp"
 #include "suitkf/io/suit_recording.hpp"
+#include "suitkf/json/json_string.hpp"
 
 #ifndef SUITKF_DATA_DIR
 #define SUITKF_DATA_DIR "data"
@@ -169,21 +170,6 @@ std::string compiler_version() {
 #endif
 }
 
-std::string json_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      o += ' ';
-    } else {
-      o += c;
-    }
-  }
-  return o;
-}
-
 double segment_updates_per_s(const Result& r) { return r.frames_per_s * N; }
 
 void print_json_variant(std::FILE* out, const Result& r, bool last) {
@@ -200,7 +186,7 @@ void print_json_variant(std::FILE* out, const Result& r, bool last) {
                "\"max_angle_deg_vs_double\": %.6g",
                N, r.frames, r.timed_frames, r.seconds, r.frames_per_s, sups, 1e9 / sups, r.rms_deg,
                r.max_deg);
-  if (!r.note.empty()) std::fprintf(out, ", \"note\": \"%s\"", json_escape(r.note).c_str());
+  if (!r.note.empty()) std::fprintf(out, ", \"note\": %s", json::json_string(r.note).c_str());
   std::fprintf(out, "}%s\n", last ? "" : ",");
 }
 
@@ -324,9 +310,9 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
   if (json) {
     std::fprintf(out, "{\n  \"benchmark\": \"estimator\",\n");
     std::fprintf(out,
-                 "  \"input\": {\"file\": \"%s\", \"topology\": \"kSuit23\", \"rate_hz\": %.0f, "
+                 "  \"input\": {\"file\": %s, \"topology\": \"kSuit23\", \"rate_hz\": %.0f, "
                  "\"sensed_segments\": %zu, \"frames\": %d, \"flags\": \"orientation+gyro\"},\n",
-                 json_escape(kRecording).c_str(), double(kSuitRateHz), sensed.size(), frames);
+                 json::json_string(kRecording).c_str(), double(kSuitRateHz), sensed.size(), frames);
     std::fprintf(out,
                  "  \"model\": \"kSuit23 with has_sensor where the recording has an IMU (L3 on, "
                  "shoulders off)\",\n");
@@ -349,9 +335,9 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
                  float_over_dense >= 2 ? "true" : "false", hier_over_mono >= 100 ? "true" : "false",
                  bytes_f <= 8192 ? "true" : "false");
     std::fprintf(out,
-                 "  \"build\": {\"compiler\": \"%s\", \"ndebug\": %s, \"build_type\": \"%s\", "
+                 "  \"build\": {\"compiler\": %s, \"ndebug\": %s, \"build_type\": \"%s\", "
                  "\"eigen\": \"%d.%d.%d\", \"simd\": \"%s\"},\n",
-                 json_escape(compiler_version()).c_str(), ndebug ? "true" : "false",
+                 json::json_string(compiler_version()).c_str(), ndebug ? "true" : "false",
                  SUITKF_BUILD_TYPE, EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION,
                  Eigen::SimdInstructionSetsInUse());
     std::fprintf(out, "  \"checksum\": %.17g\n}\n", double(g_sink));

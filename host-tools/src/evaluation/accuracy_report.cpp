@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "suitkf/json/json_string.hpp"
+
 namespace suitkf::evaluation {
 namespace {
 
@@ -102,22 +104,23 @@ void print_accuracy_text(const AccuracyReport& r, std::FILE* out) {
 }
 
 void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
+  const auto q = [](const std::string& text) { return json::json_string(text); };
   std::fprintf(out, "{\"clips\": [");
   for (size_t i = 0; i < r.clips.size(); ++i)
-    std::fprintf(out, "%s\"%s\"", i ? ", " : "", r.clips[i].c_str());
+    std::fprintf(out, "%s%s", i ? ", " : "", q(r.clips[i]).c_str());
   std::fprintf(out, "], \"frames\": %d, \"seconds\": %s, \"noise\": [", r.frames,
                num(r.seconds, 2).c_str());
   for (size_t k = 0; k < r.noise.size(); ++k) {
     const NoiseResult& n = r.noise[k];
     std::fprintf(out,
-                 "%s{\"noise\": \"%s\", \"causal_jitter_deg_s2\": %s, "
+                 "%s{\"noise\": %s, \"causal_jitter_deg_s2\": %s, "
                  "\"smoother_jitter_deg_s2\": %s, \"causal_vs_one_euro_pct\": %s, "
                  "\"smoother_vs_one_euro_pct\": %s, \"dof_vs_baselines_pct\": %s, "
                  "\"smoother_dof_vs_baselines_pct\": %s, \"gyro_jitter_deg_s2\": %s, "
                  "\"gyro_vs_one_euro_pct\": %s, \"shipped_jitter_deg_s2\": %s, "
                  "\"shipped_vs_one_euro_pct\": %s, \"sample_only_vs_one_euro_pct\": %s, "
                  "\"parent_estimate_vs_one_euro_pct\": %s, \"rows\": [",
-                 k ? ", " : "", n.noise.c_str(), num(n.causal_jitter, 1).c_str(),
+                 k ? ", " : "", q(n.noise).c_str(), num(n.causal_jitter, 1).c_str(),
                  num(n.smoother_jitter, 1).c_str(), num(n.causal_vs_one_euro_pct, 2).c_str(),
                  num(n.smoother_vs_one_euro_pct, 2).c_str(), num(n.dof_vs_baselines_pct, 2).c_str(),
                  num(n.smoother_dof_vs_baselines_pct, 2).c_str(), num(n.gyro_jitter, 1).c_str(),
@@ -129,11 +132,11 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
       const ResultRow& row = n.rows[i];
       const AccuracyFigures& f = row.fig;
       std::fprintf(out,
-                   "%s{\"filter\": \"%s\", \"params\": \"%s\", \"causal\": %s, "
+                   "%s{\"filter\": %s, \"params\": %s, \"causal\": %s, "
                    "\"available\": %s, \"error_deg\": %s, \"legs_deg\": %s, \"arms_deg\": %s, "
                    "\"spine_head_deg\": %s, \"jitter_deg_s2\": %s, \"lag_frames\": %s, "
                    "\"dof_deg\": %s, \"range_violation_pct\": %s, \"skate_m_s\": %s}",
-                   i ? ", " : "", row.filter.c_str(), row.params.c_str(),
+                   i ? ", " : "", q(row.filter).c_str(), q(row.params).c_str(),
                    row.causal ? "true" : "false", row.available ? "true" : "false",
                    num(f.error_deg[kAll], 4).c_str(), num(f.error_deg[kLegs], 4).c_str(),
                    num(f.error_deg[kArms], 4).c_str(), num(f.error_deg[kSpineHead], 4).c_str(),
@@ -143,12 +146,12 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
     }
     std::fprintf(out, "], \"grids\": [");
     for (size_t c = 0; c < n.curves.size(); ++c) {
-      std::fprintf(out, "%s{\"filter\": \"%s\", \"points\": [", c ? ", " : "",
-                   n.curves[c].filter.c_str());
+      std::fprintf(out, "%s{\"filter\": %s, \"points\": [", c ? ", " : "",
+                   q(n.curves[c].filter).c_str());
       for (size_t i = 0; i < n.curves[c].points.size(); ++i) {
         const GridPoint& g = n.curves[c].points[i];
-        std::fprintf(out, "%s{\"params\": \"%s\", \"jitter_deg_s2\": %s, \"error_deg\": %s}",
-                     i ? ", " : "", g.params.c_str(), num(g.fig.jitter_deg_s2, 1).c_str(),
+        std::fprintf(out, "%s{\"params\": %s, \"jitter_deg_s2\": %s, \"error_deg\": %s}",
+                     i ? ", " : "", q(g.params).c_str(), num(g.fig.jitter_deg_s2, 1).c_str(),
                      num(g.fig.error_deg[kAll], 4).c_str());
       }
       std::fprintf(out, "]}");
@@ -159,11 +162,11 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
   for (size_t i = 0; i < r.suit.size(); ++i) {
     const SuitRow& s = r.suit[i];
     std::fprintf(out,
-                 "%s{\"filter\": \"%s\", \"params\": \"%s\", \"jitter_deg_s2\": %s, "
+                 "%s{\"filter\": %s, \"params\": %s, \"jitter_deg_s2\": %s, "
                  "\"dof_deg\": %s, \"range_violation_pct\": %s, \"us_per_frame\": %s}",
-                 i ? ", " : "", s.filter.c_str(), s.params.c_str(), num(s.jitter_deg_s2, 1).c_str(),
-                 num(s.dof_deg, 4).c_str(), num(s.range_violation_pct, 4).c_str(),
-                 num(s.us_per_frame, 3).c_str());
+                 i ? ", " : "", q(s.filter).c_str(), q(s.params).c_str(),
+                 num(s.jitter_deg_s2, 1).c_str(), num(s.dof_deg, 4).c_str(),
+                 num(s.range_violation_pct, 4).c_str(), num(s.us_per_frame, 3).c_str());
   }
   std::fprintf(out, "]}}\n");
 }

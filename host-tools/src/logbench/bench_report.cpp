@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "suitkf/json/json_string.hpp"
 #include "suitkf/logbench/logging_bench.hpp"
 
 namespace suitkf::logbench {
@@ -11,22 +12,7 @@ double pct(double cpu_s, double wall_s) { return wall_s > 0 ? 100.0 * cpu_s / wa
 
 std::string basename(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string quoted(const std::string& s) { return json::json_string(s); }
 
 }  // namespace
 

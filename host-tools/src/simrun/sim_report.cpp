@@ -4,27 +4,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "suitkf/json/json_string.hpp"
+
 namespace suitkf::simrun {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string quoted(const std::string& s) { return json::json_string(s); }
 
 std::string num(double v) {
   if (!std::isfinite(v)) return "null";

@@ -17,24 +17,6 @@ void append_number(double v, const char* format, std::string* out) {
 
 }  // namespace
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\u%04x", u);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string skeleton_json(const Track& track) {
   std::string out = "{\"label\":" + json_string(track.label) +
                     ",\"source\":" + json_string(track.source) +

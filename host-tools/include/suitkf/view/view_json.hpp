@@ -5,12 +5,13 @@
 #include <cstddef>
 #include <string>
 
+#include "suitkf/json/json_string.hpp"
 #include "suitkf/view/track.hpp"
 
 namespace suitkf::view {
 
 // "..." with JSON escapes (control characters as \u00XX; bytes >= 0x80 passed through as UTF-8).
-std::string json_string(const std::string& text);
+using json::json_string;
 
 // {"label", "source", "summary", "skeleton", "frames", "duration_s", "joints": [{"name", "parent",
 // "offset_m": [x, y, z], "ranges": bool}]}
