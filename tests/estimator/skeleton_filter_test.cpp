@@ -368,38 +368,56 @@ TEST(SkeletonFilter, SpeedDependentProcessNoiseGrowsWithTheSquaredRateUpToItsCap
 // r_child + r_parent where the parent's sample was accepted, and conj(parent's estimate) m_child
 // with r_child where it was not; the child's state follows a lone RotationFilter fed exactly that,
 // and its global orientation is still composed from the parent's estimate.
+// The reference tests' setup: the two segments at 100 Hz, root uncertainty kRParent, child
+// kRChild, and the rotation noise the filter derives from the settings.
+constexpr double kRParent = 2e-3, kRChild = 5e-4;
+
+void configure_two_segments(const TwoSegments& body, const FilterSettings& settings,
+                            SkeletonFilter<double, 4>* f) {
+  ASSERT_EQ(f->configure(&body.model, settings), Status::kOk);
+  ASSERT_EQ(f->set_measurement_uncertainty(0, kRParent), Status::kOk);
+  ASSERT_EQ(f->set_measurement_uncertainty(1, kRChild), Status::kOk);
+}
+
+RotationNoise<double> rotation_noise_of(const FilterSettings& settings) {
+  const float rate2 = settings.rate_hz * settings.rate_hz;
+  return RotationNoise<double>{double(settings.process_noise_quat),
+                               double(settings.process_noise_rate * rate2), 0.0, 0.0};
+}
+
+// Frame k with deterministic noise on both samples (so that the parent's estimate is not its
+// sample) and the parent's sample missing in frames 60 to 69.
+FrameInput<double, 4> noisy_frame_with_parent_gap(int k, bool* parent_missing) {
+  FrameInput<double, 4> in = truth_frame(k, 100, false);
+  for (int i = 0; i < 2; ++i)
+    in.sensors[i].q_world_sensor = multiply(
+        in.sensors[i].q_world_sensor,
+        rotation_increment<double>(
+            Vec3<double>(std::sin(1.3 * k + i), std::cos(0.7 * k + 2 * i), std::sin(2.1 * k - i)) *
+            0.02));
+  *parent_missing = k >= 60 && k < 70;
+  if (*parent_missing) in.sensors[0].flags = 0;
+  return in;
+}
+
 TEST(SkeletonFilter, ParentSampleReferenceMeasuresAgainstTheParentsOwnSample) {
   TwoSegments body;
   FilterSettings settings;
   settings.rate_hz = 100;
   settings.parent_sample_reference = true;
   SkeletonFilter<double, 4> f;
-  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
-  const double r_parent = 2e-3, r_child = 5e-4;
-  ASSERT_EQ(f.set_measurement_uncertainty(0, r_parent), Status::kOk);
-  ASSERT_EQ(f.set_measurement_uncertainty(1, r_child), Status::kOk);
-  const float rate2 = settings.rate_hz * settings.rate_hz;
-  const RotationNoise<double> noise{double(settings.process_noise_quat),
-                                    double(settings.process_noise_rate * rate2), 0.0, 0.0};
+  configure_two_segments(body, settings, &f);
+  const RotationNoise<double> noise = rotation_noise_of(settings);
   const double dt = double(1.0f / settings.rate_hz);
+  const double r_parent = kRParent, r_child = kRChild;
   RotationFilter<double> lone;
   SkeletonFilter<double, 4> estimate_reference;  // the paper's hierarchy, for contrast
   settings.parent_sample_reference = false;
-  ASSERT_EQ(estimate_reference.configure(&body.model, settings), Status::kOk);
-  ASSERT_EQ(estimate_reference.set_measurement_uncertainty(0, r_parent), Status::kOk);
-  ASSERT_EQ(estimate_reference.set_measurement_uncertainty(1, r_child), Status::kOk);
+  configure_two_segments(body, settings, &estimate_reference);
   double largest_difference = 0;
   for (int k = 0; k < 120; ++k) {
-    FrameInput<double, 4> in = truth_frame(k, 100, false);
-    // Deterministic noise on both samples, so that the parent's estimate is not its sample.
-    for (int i = 0; i < 2; ++i)
-      in.sensors[i].q_world_sensor = multiply(
-          in.sensors[i].q_world_sensor,
-          rotation_increment<double>(Vec3<double>(std::sin(1.3 * k + i), std::cos(0.7 * k + 2 * i),
-                                                  std::sin(2.1 * k - i)) *
-                                     0.02));
-    const bool parent_missing = k >= 60 && k < 70;
-    if (parent_missing) in.sensors[0].flags = 0;
+    bool parent_missing = false;
+    const FrameInput<double, 4> in = noisy_frame_with_parent_gap(k, &parent_missing);
     f.step(in);
     estimate_reference.step(in);
     const Quat<double> reference =
@@ -436,27 +454,16 @@ TEST(SkeletonFilter, ParentReferenceBlendMeasuresAgainstTheBlendOfEstimateAndSam
   settings.parent_sample_reference = true;
   settings.parent_reference_blend = true;
   SkeletonFilter<double, 4> f;
-  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
-  const double r_parent = 2e-3, r_child = 5e-4;
-  ASSERT_EQ(f.set_measurement_uncertainty(0, r_parent), Status::kOk);
-  ASSERT_EQ(f.set_measurement_uncertainty(1, r_child), Status::kOk);
-  const float rate2 = settings.rate_hz * settings.rate_hz;
-  const RotationNoise<double> noise{double(settings.process_noise_quat),
-                                    double(settings.process_noise_rate * rate2), 0.0, 0.0};
+  configure_two_segments(body, settings, &f);
+  const RotationNoise<double> noise = rotation_noise_of(settings);
   const double dt = double(1.0f / settings.rate_hz);
+  const double r_parent = kRParent, r_child = kRChild;
   // The root is a lone filter on its sample either way; the child one fed the blend's reference.
   RotationFilter<double> root, child;
   double smallest_weight = 1;
   for (int k = 0; k < 120; ++k) {
-    FrameInput<double, 4> in = truth_frame(k, 100, false);
-    for (int i = 0; i < 2; ++i)
-      in.sensors[i].q_world_sensor = multiply(
-          in.sensors[i].q_world_sensor,
-          rotation_increment<double>(Vec3<double>(std::sin(1.3 * k + i), std::cos(0.7 * k + 2 * i),
-                                                  std::sin(2.1 * k - i)) *
-                                     0.02));
-    const bool parent_missing = k >= 60 && k < 70;
-    if (parent_missing) in.sensors[0].flags = 0;
+    bool parent_missing = false;
+    const FrameInput<double, 4> in = noisy_frame_with_parent_gap(k, &parent_missing);
     f.step(in);
     const Quat<double> m_parent = normalized(in.sensors[0].q_world_sensor);
     const Quat<double> m_child = normalized(in.sensors[1].q_world_sensor);
