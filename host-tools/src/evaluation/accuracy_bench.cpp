@@ -75,8 +75,8 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
               const AccuracySums& truth, NoiseResult* out, SuitPicks* picks) {
   std::map<Family, Curve> curves;
   AccuracyFigures ours{}, smoother{}, unconstrained{}, raw{}, authors{}, shipped{}, gyro{};
-  AccuracyFigures sample_only{}, parent_estimate{};
-  std::string sample_params, estimate_params;
+  AccuracyFigures sample_only{}, parent_estimate{}, gyro_unconstrained{};
+  std::string sample_params, estimate_params, gyro_params;
   std::string ours_params, shipped_params;
   for (size_t s = 0; s < grid.size(); ++s) {
     const AccuracyFigures f = summarize(sums[s]);
@@ -87,7 +87,9 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
     if (grid[s].family == Family::kOurs && grid[s].is_default)
       ours = f, ours_params = grid[s].params;
     if (grid[s].family == Family::kOursShipped) shipped = f, shipped_params = grid[s].params;
-    if (grid[s].family == Family::kOursGyro && grid[s].is_default) gyro = f;
+    if (grid[s].family == Family::kOursGyro && grid[s].is_default)
+      gyro = f, gyro_params = grid[s].params + ", gyro";
+    if (grid[s].family == Family::kOursGyroUnconstrained) gyro_unconstrained = f;
     if (grid[s].family == Family::kOursSmoother && grid[s].is_default) smoother = f;
     if (grid[s].family == Family::kOursUnconstrained) unconstrained = f;
     if (grid[s].family == Family::kOursSampleOnly) sample_only = f, sample_params = grid[s].params;
@@ -128,7 +130,9 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   // The gyro row: One Euro, SLERP and the Butterworth have no input for a rate.
   const ResultRow oe_gyro = at(oe, gyro.jitter_deg_s2, " @ our gyro row's jitter");
   r.push_back(oe_gyro);
-  r.push_back(row("ours, causal, with the sensors' gyro", ours_params + ", gyro", true, gyro));
+  r.push_back(row("ours, causal, with the sensors' gyro", gyro_params, true, gyro));
+  r.push_back(
+      row(family_name(Family::kOursGyroUnconstrained), gyro_params, true, gyro_unconstrained));
   const ResultRow oe_offline = at(oe, smoother.jitter_deg_s2, " @ our smoother's jitter");
   r.push_back(oe_offline);
   r.push_back(at(sl, smoother.jitter_deg_s2, " @ our smoother's jitter"));

@@ -42,6 +42,7 @@ std::string color_of(const std::string& filter) {
       {"ours, causal, with the sensors' gyro", "#17becf"},
       {"ours, RTS smoother", "#d62728"},
       {"ours, parent's sample, no blend", "#e377c2"},
+      {"ours, with the gyro, constraints off", "#98df8a"},
       {"ours, parent's estimate (the paper)", "#aec7e8"}};
   for (const auto& [name, color] : colors)
     if (filter == name) return color;

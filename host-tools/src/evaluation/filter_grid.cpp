@@ -29,10 +29,12 @@ FilterSetting ours(Family family, const FilterSettings& settings, const std::str
   v.settings = settings;
   // As suitkf edit: the root position variance follows the uncertainty, 0.01 m^2 per unit.
   v.settings.position_uncertainty_m2 = settings.measurement_uncertainty * 0.01f;
-  v.constraints = family != Family::kOursUnconstrained;
+  const bool unconstrained =
+      family == Family::kOursUnconstrained || family == Family::kOursGyroUnconstrained;
+  v.constraints = !unconstrained;
   v.smoother = family == Family::kOursSmoother;
-  v.gyro = family == Family::kOursGyro;
-  const bool contacts = family != Family::kOursUnconstrained;
+  v.gyro = family == Family::kOursGyro || family == Family::kOursGyroUnconstrained;
+  const bool contacts = !unconstrained;
   FilterSetting s{family, params, is_default, nullptr};
   s.make = [v, contacts](const BodyModel<kMaxSegments>* model, const edit::ClipContacts& c) {
     baselines::KalmanVariant with = v;
@@ -77,6 +79,8 @@ const char* family_name(Family f) {
       return "ours, causal, with the sensors' gyro";
     case Family::kOursSmoother:
       return "ours, RTS smoother";
+    case Family::kOursGyroUnconstrained:
+      return "ours, with the gyro, constraints off";
     case Family::kOursSampleOnly:
       return "ours, parent's sample, no blend";
     case Family::kOursParentEstimate:
@@ -139,10 +143,14 @@ std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s
   g.push_back(shipped_setting(Family::kOursShipped));
   // With the gyro the parent's estimate is far better than its sample: the gyro row takes the
   // relative measurement against the estimate (with the sample: 2.633 degrees at 3 degrees of
-  // noise against 1.7, measured; with the blend of the two 2.345, its arms at 3.0, not analysed).
+  // noise against 1.7, measured; with the blend of the two 2.345, its arms at
+  // 3.0: the two-axis DOF rows widen their band where the gyro leaves the orientation a tiny gain,
+  // docs/results.md).
   FilterSettings gyro = derived;
   gyro.parent_sample_reference = false;
   g.push_back(ours(Family::kOursGyro, gyro, "from the noise: " + describe(gyro), true));
+  g.push_back(
+      ours(Family::kOursGyroUnconstrained, gyro, "from the noise: " + describe(gyro), true));
   g.push_back(ours(Family::kOursSmoother, derived, d, true));
   for (float k : {0.3f, 3.0f}) {
     FilterSettings s = derived;

@@ -22,8 +22,9 @@ enum class Family {
   kOurs,
   kOursShipped,
   kOursGyro,
-  kOursSampleOnly,      // ablation: the parent's sample as the reference, not blended
-  kOursParentEstimate,  // ablation: the parent's estimate as the reference (the paper)
+  kOursGyroUnconstrained,  // ablation: the gyro row with the joint constraints and contacts off
+  kOursSampleOnly,         // ablation: the parent's sample as the reference, not blended
+  kOursParentEstimate,     // ablation: the parent's estimate as the reference (the paper)
   kOursSmoother
 };
 const char* family_name(Family f);
