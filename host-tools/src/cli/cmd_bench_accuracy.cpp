@@ -20,12 +20,18 @@ constexpr const char* kUsage =
     "usage: suitkf bench accuracy [--json] [--quick] [--seed N] [--uncertainty-factor F]\n"
     "                             [--out DIR] [--data DIR]\n";
 
-// `text` whole as a whole number (`whole`) or as a positive number; false otherwise.
-bool parse_number(const std::string& text, bool whole, double* out) {
+// `text`, all of it, as a whole number; false otherwise (signs and fractions included).
+bool parse_whole(const std::string& text, uint64_t* out) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return false;
+  *out = std::strtoull(text.c_str(), nullptr, 10);
+  return true;
+}
+
+// `text`, all of it, as a positive number; false otherwise.
+bool parse_positive(const std::string& text, float* out) {
   char* end = nullptr;
-  *out = whole ? double(std::strtoull(text.c_str(), &end, 10)) : std::strtod(text.c_str(), &end);
-  const bool digits_only = text.find_first_not_of("0123456789") == std::string::npos;
-  return !text.empty() && *end == '\0' && (whole ? digits_only : *out > 0);
+  *out = std::strtof(text.c_str(), &end);
+  return !text.empty() && *end == '\0' && *out > 0;
 }
 }  // namespace
 
@@ -46,28 +52,25 @@ int run_bench_accuracy(int argc, char** argv) {
     return 2;
   }
   evaluation::AccuracyOptions o;
-  double number = 0;
   if (seed) {
     // The sensor noise's draw: the default 1 is what docs/results.md quotes; others show how much
     // the figures depend on it.
-    if (!parse_number(*seed, true, &number)) {
+    if (!parse_whole(*seed, &o.seed)) {
       std::fprintf(stderr, "suitkf bench accuracy: --seed wants a whole number, not '%s'\n%s",
                    seed->c_str(), kUsage);
       return 2;
     }
-    o.seed = uint64_t(std::strtoull(seed->c_str(), nullptr, 10));
   }
   if (factor) {
     // Ours' uncertainty in multiples of the sensor's variance (kNoiseUncertaintyFactor, 10, by
     // default): the scan of docs/results.md. The baselines' grids do not depend on it.
-    if (!parse_number(*factor, false, &number)) {
+    if (!parse_positive(*factor, &o.uncertainty_factor)) {
       std::fprintf(stderr,
                    "suitkf bench accuracy: --uncertainty-factor wants a positive number, not "
                    "'%s'\n%s",
                    factor->c_str(), kUsage);
       return 2;
     }
-    o.uncertainty_factor = float(number);
   }
   o.data_dir = data_dir.value_or(SUITKF_DATA_DIR);
   o.quick = quick;

@@ -78,7 +78,8 @@ struct FilterSettings {
   // frame where it was accepted (the estimate otherwise), z = conj(m_parent) m_segment, whose
   // error is the two sensors' white noise, with the two uncertainties added as its variance. The
   // global orientations are composed from the estimates either way. On the CMU clips it lowers the
-  // joint-angle error by 15 % at 1 and 3 degrees of sensor noise (docs/results.md).
+  // joint-angle error by 12 % at 1 degree and 14 % at 3 degrees of sensor noise (suitkf bench
+  // accuracy, its ablation rows).
   bool parent_sample_reference = false;
   // With parent_sample_reference: the reference is the blend of the parent's estimate and sample
   // that leaves the least error in the joint angle, from the two filters' variances
@@ -215,8 +216,9 @@ class SkeletonFilter {
   // constraints, root first; then the root translation, with the foot contacts (which need this
   // frame's rotations).
   void step(const FrameInput<S, N>& in) {
-    // Each segment's accepted global orientation of this frame (parent_sample_reference), on the
-    // stack: the filter object stays within its 8 KiB.
+    // Each segment's accepted global orientation of this frame, with its prior variance and gain
+    // for the blend (parent_sample_reference, parent_reference_blend), on the stack: the filter
+    // object stays within its 8 KiB.
     ParentSample<S> sampled[N];
     for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled);
     step_translation(in);
@@ -373,19 +375,19 @@ class SkeletonFilter {
         r += parent_uncertainty;
       }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
+      const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
+      const Gate gate = report.initialized ? gate_check(f, z, r, report) : kPass;
+      const bool fresh_start = !report.initialized || gate == kReacquire;
       if (sampled != nullptr) {
         sampled->q_world = q_world_segment;
         if (blend_) {
           // The gain this update gives the sample; a fresh start's posterior is the sample itself.
           const S denominator = prior_variance + r;
           sampled->prior_variance = prior_variance;
-          sampled->gain =
-              report.initialized && denominator > S(0) ? prior_variance / denominator : S(1);
+          sampled->gain = !fresh_start && denominator > S(0) ? prior_variance / denominator : S(1);
         }
       }
-      const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
-      const Gate gate = report.initialized ? gate_check(f, z, r, report) : kPass;
-      if (!report.initialized || gate == kReacquire) {
+      if (fresh_start) {
         f.reset(z, r, initial_rate_variance_);
         if (report.initialized) ++reacquisitions_;
         report.initialized = true;
