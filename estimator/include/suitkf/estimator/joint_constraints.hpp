@@ -44,6 +44,37 @@ struct ConstraintSettings {
   // pseudo-measurement collapses the covariance along q, which on the CMU walk changed the clean
   // input by 13 deg RMS at 1e-6 against 2.6 deg at 1e-2 (docs/results.md).
   float unit_norm_uncertainty = 1e-2f;
+  // Consistency gate on each joint-angle row (0: off, every row applied as the paper does). A
+  // row's violation E is tested against its variance in the estimate, s = h P h^T + uncertainty:
+  // up to `gate` standard deviations the row is applied in full, beyond it the correction fades
+  // out linearly and is gone at twice `gate`. A violation the estimate's own uncertainty cannot
+  // explain says the body model is wrong there (an axis of another subject, a joint past its
+  // table), and the constraint yields instead of dragging the joint (a redescending influence
+  // function, Hampel et al., "Robust Statistics", 1986, ch. 2.6).
+  float gate = 0.0f;
+  // Time constant (s) of the DOF and range rows' adaptation to the wearer (0: off; with the
+  // constraints on the output only). The filter keeps running means of the rows' squared violations E^2 and of
+  // their variances in the estimate s: where the body model holds, E^2 averages s; what it
+  // averages beyond is the model's error b^2 = mean(E^2) - mean(s), a subject's knee axis off the
+  // table's, which then becomes the rows' uncertainty, so that each removes the share
+  // s / (s + b^2) of its violation (the least-squares share for a violation of variance b^2), all
+  // of it where the model is right and little where it is not. Covariance matching: R. K. Mehra,
+  // "On the identification of variances and adaptive Kalman filtering", IEEE Trans. Automatic
+  // Control 15(2), 1970. A quarter of a second follows a joint's angle through a stride.
+  float adapt_time_s = 0.0f;
+  // The two-axis DOF row linearised with its band held at the current angles
+  // (two_axis_dof_constraint_held_band): its correction removes the off-plane rotation and leaves
+  // the two allowed angles alone. The exact Jacobian also widens the band, turning the joint about
+  // its allowed axes, which on a joint whose axes are off the table's moves the real motion.
+  bool two_axis_hold_band = false;
+};
+
+// What the DOF and range rows of one joint met in the estimate before they acted: their squared
+// violations and their variances h P h^T, summed over the rows.
+template <class S>
+struct ConstraintInnovation {
+  S error2 = S(0);
+  S variance = S(0);
 };
 
 // A joint's axes in the scalar of the filter, derived once from its JointSpec.
@@ -111,6 +142,9 @@ struct ConstraintWeights {
   S uncertainty = S(0);
   S rate_uncertainty = S(0);
   S unit_norm_uncertainty = S(0);
+  S gate = S(0);        // 0: off
+  S adapt_rate = S(0);  // 1 / adapt_time_s, 1/s (0: off)
+  bool two_axis_hold_band = false;
 };
 
 template <class S>
@@ -125,6 +159,9 @@ ConstraintWeights<S> constraint_weights(const ConstraintSettings& c) {
   w.uncertainty = S(c.uncertainty);
   w.rate_uncertainty = S(c.rate_uncertainty);
   w.unit_norm_uncertainty = S(c.unit_norm_uncertainty);
+  w.gate = S(c.gate);
+  w.adapt_rate = c.adapt_time_s > 0.0f ? S(1.0f / c.adapt_time_s) : S(0);
+  w.two_axis_hold_band = c.two_axis_hold_band;
   return w;
 }
 
@@ -166,6 +203,23 @@ ConstraintRow<S> two_axis_dof_constraint(const Quat<S>& q, const Vec3<S>& n1, co
   // d/dw of sign(off)(|off| - |ab|/2) = v - sign(off) sign(ab) (b n1 + a n2) / 2.
   const Vec3<S> g = v - (n1 * b + n2 * a) * (sign_off * sign_ab / S(2));
   row.jacobian.template head<4>() = (weight * g.transpose() * rv.dw_dq).transpose();
+  return row;
+}
+
+// The same error with the band |ab|/2 held at the current angles a, b: E = weight sign(w.v)
+// (|w.v| - band), dE/dq = weight v^T dw/dq, the gradient of the off-plane angle alone.
+template <class S>
+ConstraintRow<S> two_axis_dof_constraint_held_band(const Quat<S>& q, const Vec3<S>& n1,
+                                                   const Vec3<S>& n2, const Vec3<S>& v, S weight) {
+  const RotationVector<S> rv = rotation_vector_with_jacobian(q);
+  const S off = rv.w.dot(v);
+  const S band = math::abs(rv.w.dot(n1) * rv.w.dot(n2)) / S(2);
+  ConstraintRow<S> row;
+  row.jacobian.setZero();
+  row.error = S(0);
+  if (!(math::abs(off) > band)) return row;
+  row.error = weight * (off < S(0) ? band - math::abs(off) : math::abs(off) - band);
+  row.jacobian.template head<4>() = (weight * v.transpose() * rv.dw_dq).transpose();
   return row;
 }
 
@@ -231,6 +285,35 @@ void constrain_quaternion_row(Filter& f, const Quat<S>& dE_dq, S error, S varian
     f.constrain(row, variance);
   }
 }
+
+template <class F, class = void>
+struct HasQuaternionRowVariance : std::false_type {};
+template <class F>
+struct HasQuaternionRowVariance<F, std::void_t<decltype(&F::quaternion_row_variance)>>
+    : std::true_type {};
+
+// h P_qq h^T of a row on the quaternion: the variance of the constrained quantity in the estimate.
+template <class S, class Filter>
+S quaternion_row_variance(const Filter& f, const Quat<S>& h) {
+  if constexpr (HasQuaternionRowVariance<Filter>::value) {
+    return f.quaternion_row_variance(h);
+  } else {
+    const auto p = f.covariance();
+    return h.dot(p.template topLeftCorner<4, 4>() * h);
+  }
+}
+
+// The share of a row's correction that the consistency gate lets through (ConstraintSettings::
+// gate): 1 while E^2 <= gate^2 s, then 2 - |E| / (gate sqrt(s)) down to 0 at twice the gate.
+template <class S>
+S gate_share(S error, S row_variance, S gate) {
+  if (!(gate > S(0))) return S(1);
+  const S e2 = error * error;
+  const S limit2 = gate * gate * row_variance;
+  if (!(e2 > limit2)) return S(1);
+  if (!(e2 < S(4) * limit2)) return S(0);
+  return S(2) - math::abs(error) / (gate * math::sqrt(row_variance));
+}
 }  // namespace detail
 
 // Applies every enabled constraint of one joint to its segment's filter, one scalar
@@ -240,8 +323,11 @@ void constrain_quaternion_row(Filter& f, const Quat<S>& dE_dq, S error, S varian
 // The range and band checks use the rotation vector alone, computed once per state: inside every
 // range (the common case) no Jacobian is formed, and a constraint that is not active leaves the
 // state, and so the rotation vector, as it was. Same updates as evaluating each row function.
+// model_variance is added to the DOF and range rows' uncertainty (the adapted model error); what
+// those rows met goes to *seen where given.
 template <class S, class Filter>
-void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintWeights<S>& c) {
+void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintWeights<S>& c,
+                             S model_variance = S(0), ConstraintInnovation<S>* seen = nullptr) {
   Vec3<S> w;
   bool w_current = false;  // w is the rotation vector of f's quaternion
   const auto current_w = [&]() -> const Vec3<S>& {
@@ -251,9 +337,21 @@ void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintW
     }
     return w;
   };
-  // The joint-angle rows have no rate part.
-  const auto apply = [&](const ConstraintRow<S>& row, S variance) {
-    detail::constrain_quaternion_row<S>(f, row.jacobian.template head<4>(), row.error, variance);
+  // The joint-angle rows have no rate part; each passes the consistency gate first.
+  const auto apply = [&](const ConstraintRow<S>& row, S variance, bool adapted = false) {
+    const Quat<S> h = row.jacobian.template head<4>();
+    S error = row.error;
+    if (c.gate > S(0) || (adapted && seen != nullptr)) {
+      const S in_estimate = detail::quaternion_row_variance<S>(f, h);
+      if (adapted && seen != nullptr) {
+        seen->error2 += error * error;
+        seen->variance += in_estimate;
+      }
+      const S share = detail::gate_share(error, in_estimate + variance, c.gate);
+      if (share == S(0)) return;
+      error *= share;
+    }
+    detail::constrain_quaternion_row<S>(f, h, error, variance);
     w_current = false;
   };
   if (c.dof && j.allowed_count == 2) {
@@ -261,13 +359,18 @@ void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintW
     const S off = w0.dot(j.forbidden[0]);
     const S band = math::abs(w0.dot(j.allowed[0]) * w0.dot(j.allowed[1])) / S(2);
     if (math::abs(off) > band) {
-      const ConstraintRow<S> row = two_axis_dof_constraint(f.quaternion(), j.allowed[0],
-                                                           j.allowed[1], j.forbidden[0], c.weight);
-      if (row.error != S(0)) apply(row, c.uncertainty);
+      const ConstraintRow<S> row =
+          c.two_axis_hold_band
+              ? two_axis_dof_constraint_held_band(f.quaternion(), j.allowed[0], j.allowed[1],
+                                                  j.forbidden[0], c.weight)
+              : two_axis_dof_constraint(f.quaternion(), j.allowed[0], j.allowed[1],
+                                        j.forbidden[0], c.weight);
+      if (row.error != S(0)) apply(row, c.uncertainty + model_variance, true);
     }
   } else if (c.dof) {
     for (int k = 0; k < j.forbidden_count; ++k)
-      apply(dof_constraint(f.quaternion(), j.forbidden[k], c.weight), c.uncertainty);
+      apply(dof_constraint(f.quaternion(), j.forbidden[k], c.weight),
+            c.uncertainty + model_variance, true);
   }
   if (c.range && (j.allowed_count < 3 || c.ball_joint_ranges)) {
     for (int a = 0; a < j.allowed_count; ++a) {
@@ -275,7 +378,7 @@ void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintW
       if (!(angle > j.max_angle[a]) && !(angle < j.min_angle[a])) continue;
       const ConstraintRow<S> row =
           range_constraint(f.quaternion(), j.allowed[a], j.min_angle[a], j.max_angle[a], c.weight);
-      if (row.error > S(0)) apply(row, c.uncertainty);
+      if (row.error > S(0)) apply(row, c.uncertainty + model_variance, true);
     }
   }
   if (c.rate) {

@@ -116,6 +116,34 @@ class RotationFilter {
   void renormalise() { x_.template head<4>() = normalized(quaternion()); }
 
   Quat<S> quaternion() const { return x_.template head<4>(); }
+  // The quaternion's 4x4 block of the covariance.
+  Mat4<S> quaternion_covariance() const {
+    if constexpr (kUpperStorage) {
+      Mat4<S> p;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) p(i, j) = detail::upper_entry(P_, i, j);
+      return p;
+    } else {
+      return P_.template topLeftCorner<4, 4>();
+    }
+  }
+  // h P_qq h^T: the variance in this estimate of a quantity with gradient h on the quaternion
+  // (the consistency gate of the joint constraints).
+  S quaternion_row_variance(const Quat<S>& h) const {
+    S v = S(0);
+    for (int i = 0; i < 4; ++i) {
+      S ph = S(0);
+      for (int j = 0; j < 4; ++j) {
+        if constexpr (kUpperStorage) {
+          ph += detail::upper_entry(P_, i, j) * h[j];
+        } else {
+          ph += P_(i, j) * h[j];
+        }
+      }
+      v += h[i] * ph;
+    }
+    return v;
+  }
   // The quaternion's variance per component, tr(P_qq) / 4 (the diagonal is kept in every storage).
   S quaternion_variance() const { return (P_(0, 0) + P_(1, 1) + P_(2, 2) + P_(3, 3)) * S(0.25f); }
   Vec3<S> rate() const { return x_.template segment<3>(4); }

@@ -13,6 +13,7 @@
 #include "suitkf/estimator/body_model.hpp"
 #include "suitkf/estimator/constraint_table.hpp"
 #include "suitkf/estimator/foot_contact.hpp"
+#include "suitkf/estimator/output_constraints.hpp"
 #include "suitkf/estimator/parent_reference.hpp"
 #include "suitkf/estimator/rotation_filter.hpp"
 #include "suitkf/estimator/translation_filter.hpp"
@@ -31,6 +32,18 @@ constexpr float kDefaultOutlierGate = 5.0f;
 // variance and a constant process noise the filter is 22 to 24 % worse than a tuned One Euro at
 // equal jitter (docs/results.md, "Accuracy against the filters people use").
 constexpr float kNoiseUncertaintyFactor = 10.0f;
+
+// Where the joint constraints act. kInFilter: as the paper's pseudo-measurements on each
+// segment's filter state, so that they shape the next prediction too. kOnOutput: on a copy of
+// each segment's posterior, the estimate the filter publishes, while the recursion goes on with
+// the measurements alone (estimate projection: D. Simon and T. L. Chia, "Kalman filtering with
+// state equality constraints", IEEE Trans. Aerospace and Electronic Systems 38(1), 2002; D. Simon,
+// "Kalman filtering with state constraints: a survey of linear and nonlinear algorithms", IET
+// Control Theory & Applications 4(8), 2010, sec. 2.3). Fed back, a constraint the wearer's body
+// does not obey collapses the state's covariance across the joint and drags the joint for good
+// (with a gyro the orientation's gain is a few thousandths and the error never returns); on the
+// output it costs at most that frame, and with the constraints' gate not even that.
+enum class ConstraintStage : uint8_t { kInFilter, kOnOutput };
 
 // The filter's numbers. The noise knobs are per frame, as in the paper (dt = 1 frame), so that a
 // setting means the same smoothing at any suit rate; configure() converts them to the state's
@@ -86,6 +99,7 @@ struct FilterSettings {
   // (parent_reference.hpp), instead of the sample alone. The sample's white error counts twice in
   // the joint angle, the estimate's slow error once; the blend weighs the one against the other.
   bool parent_reference_blend = false;
+  ConstraintStage constraint_stage = ConstraintStage::kInFilter;
 };
 
 // Settings for a sensor of the stated white orientation noise (degrees, standard deviation per
@@ -177,6 +191,7 @@ class SkeletonFilter {
     reacquire_frames_ = settings.outlier_reacquire_frames;
     speed_on_ = settings.process_noise_speed_rad_s > 0.0f;
     parent_sample_ = settings.parent_sample_reference;
+    on_output_ = settings.constraint_stage == ConstraintStage::kOnOutput;
     blend_ = settings.parent_sample_reference && settings.parent_reference_blend;
     if (speed_on_) {
       const float w0 = settings.process_noise_speed_rad_s;
@@ -192,6 +207,7 @@ class SkeletonFilter {
       q_sensor_segment_[i] = normalized(Quat<S>(S(m[0]), S(m[1]), S(m[2]), S(m[3])));
       mounted_identity_[i] = m[0] == 1.0f && m[1] == 0.0f && m[2] == 0.0f && m[3] == 0.0f;
       reports_[i] = SegmentReport{};
+      adaptation_[i] = ConstraintAdaptation<S>{};
       reacquisitions_ = 0;
       rotation_[i].reset(quat_identity<S>(), S(1), S(settings.initial_rate_variance));
       q_world_[i] = quat_identity<S>();
@@ -220,7 +236,10 @@ class SkeletonFilter {
     // for the blend (parent_sample_reference, parent_reference_blend), on the stack: the filter
     // object stays within its 8 KiB.
     ParentSample<S> sampled[N];
-    for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled);
+    // The global orientations of the filter states (the references of the children's relative
+    // measurements); the published ones (q_world_) differ where the constraints act on the output.
+    Quat<S> state_world[N];
+    for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled, state_world);
     step_translation(in);
   }
 
@@ -232,7 +251,12 @@ class SkeletonFilter {
 
   int count() const { return model_ == nullptr ? 0 : model_->count; }
   const BodyModel<N>& model() const { return *model_; }
-  Quat<S> q_parent_segment(int i) const { return rotation_[i].quaternion(); }
+  // The published parent-relative rotation (the state's, unless the constraints act on the output).
+  Quat<S> q_parent_segment(int i) const {
+    if (!on_output_) return rotation_[i].quaternion();
+    const int16_t parent = model_->segments[i].parent;
+    return parent == kNoParent ? q_world_[i] : multiply(conjugate(q_world_[parent]), q_world_[i]);
+  }
   const Quat<S>& q_world_segment(int i) const { return q_world_[i]; }
   // Angular velocity relative to the parent, segment frame, rad/s.
   Vec3<S> rate_rad_s(int i) const { return rotation_[i].rate(); }
@@ -294,8 +318,10 @@ class SkeletonFilter {
           row.jacobian.template head<4>() = jacobian.row(axis).transpose();
           rotation_[seg].constrain(row, t.contact_variance);
         }
-        apply_joint_constraints(rotation_[seg], t.axes[seg], t.weights[seg]);
-        rotation_[seg].renormalise();
+        if (!on_output_) {
+          apply_joint_constraints(rotation_[seg], t.axes[seg], t.weights[seg]);
+          rotation_[seg].renormalise();
+        }
         refresh_world_below(seg);
       }
     }
@@ -309,21 +335,41 @@ class SkeletonFilter {
       if (a != segment) continue;
       const int16_t parent = model_->segments[i].parent;
       const Quat<S> q_world_parent = parent == kNoParent ? quat_identity<S>() : q_world_[parent];
-      q_world_[i] = multiply(q_world_parent, rotation_[i].quaternion());
+      q_world_[i] = multiply(q_world_parent, published(i));
     }
   }
 
-  void step_segment(int i, const SensorSample<S>& sample, ParentSample<S>* sampled) {
+  // The segment's published parent-relative rotation: its state's, or with the constraints on the
+  // output, its posterior's under them (output_constraints.hpp). `adapt`: this frame's rows
+  // update the segment's model-error estimate (once per frame; not on a re-publication).
+  Quat<S> published(int i, bool adapt = false) {
+    if (!on_output_ || constraints_ == nullptr || !reports_[i].initialized ||
+        !has_output_rows(constraints_->axes[i], constraints_->weights[i]))
+      return rotation_[i].quaternion();
+    ConstraintAdaptation<S> scratch = adaptation_[i];
+    return constrained_output(rotation_[i].quaternion(), quaternion_covariance_of<S>(rotation_[i]),
+                              constraints_->axes[i], constraints_->weights[i], period_s_,
+                              adapt ? &adaptation_[i] : &scratch);
+  }
+
+  void step_segment(int i, const SensorSample<S>& sample, ParentSample<S>* sampled,
+                    Quat<S>* state_world) {
     const int16_t parent = model_->segments[i].parent;
     if (parent == kNoParent) {
       step_segment_impl(i, sample, quat_identity<S>(), Vec3<S>::Zero(), nullptr, S(0), &sampled[i]);
-    } else if (parent_sample_ && reports_[parent].status == SampleStatus::kUpdated) {
-      step_segment_impl(i, sample, q_world_[parent], rate_world_[parent], &sampled[parent],
+      state_world[i] = rotation_[i].quaternion();
+      if (on_output_) q_world_[i] = published(i, true);
+      return;
+    }
+    if (parent_sample_ && reports_[parent].status == SampleStatus::kUpdated) {
+      step_segment_impl(i, sample, state_world[parent], rate_world_[parent], &sampled[parent],
                         uncertainty_[parent], &sampled[i]);
     } else {
-      step_segment_impl(i, sample, q_world_[parent], rate_world_[parent], nullptr, S(0),
+      step_segment_impl(i, sample, state_world[parent], rate_world_[parent], nullptr, S(0),
                         &sampled[i]);
     }
+    state_world[i] = multiply(state_world[parent], rotation_[i].quaternion());
+    if (on_output_) q_world_[i] = multiply(q_world_[parent], published(i, true));
   }
 
  public:
@@ -409,7 +455,7 @@ class SkeletonFilter {
     } else if (report.stale_frames < 0xffff) {
       ++report.stale_frames;
     }
-    if (constraints_ != nullptr && report.initialized) {
+    if (constraints_ != nullptr && report.initialized && !on_output_) {
       apply_joint_constraints(f, constraints_->axes[i], constraints_->weights[i]);
       f.renormalise();
     }
@@ -491,6 +537,8 @@ class SkeletonFilter {
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
   bool speed_on_ = false;
   bool parent_sample_ = false;  // parent_sample_reference
+  bool on_output_ = false;      // constraint_stage == kOnOutput
+  ConstraintAdaptation<S> adaptation_[N];  // each joint's model error (adapt_time_s)
   bool blend_ = false;          // parent_reference_blend (with parent_sample_reference)
   S inv_speed2_ = S(0);         // 1 / speed^2
   S max_speed2_ = S(0);         // (cap speed)^2, (rad/s)^2

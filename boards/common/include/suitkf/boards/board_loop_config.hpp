@@ -4,6 +4,7 @@
 #pragma once
 
 #include "suitkf/boards/suit_definition.hpp"
+#include "suitkf/estimator/device_defaults.hpp"
 #include "suitkf/firmware/loop_config.hpp"
 
 namespace suitkf::boards {
@@ -15,6 +16,8 @@ inline firmware::LoopConfig board_loop_config(const char* board_name, uint16_t b
   c.diagnostics_every_frames = 100;
   c.run_without_host = false;
   c.use_constraints = true;
+  c.filter = worn_suit_filter_settings(kSuitSensorNoiseDeg);
+  c.constraints = worn_suit_constraint_settings();
   c.board.name = board_name;
   c.board.board_id = board_id;
   return c;

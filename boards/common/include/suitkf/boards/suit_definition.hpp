@@ -14,6 +14,10 @@ namespace suitkf::boards {
 
 inline constexpr int kSuitSegments = topologies::kSuit23Count;
 inline constexpr float kSuitRateHz = 100.0f;  // the sensors' rate (and data/suit's)
+// The sensors' orientation noise, degrees RMS per axis: the dynamic accuracy of the Xsens MTi and
+// MTx (Xbus) sensors, "2 deg RMS" (Xsens, "MTi and MTx User Manual and Technical Documentation",
+// MT0100P, sec. 4.2; static: 0.5 deg roll/pitch, 1 deg heading).
+inline constexpr float kSuitSensorNoiseDeg = 2.0f;
 
 // BID of each segment's sensor: 1..17 in segment order; 0 where suit23.hpp has no sensor.
 // clang-format off

@@ -1,0 +1,39 @@
+// The settings a worn suit runs with: every board's default (boards/common/board_loop_config.hpp)
+// and what `suitkf bench device` evaluates. The filter is sensor_noise_settings for the suit's
+// sensors; the joint constraints act on the published estimate and adapt to the wearer, so that
+// a body the tables were not written for is not dragged onto them (docs/results.md, "The device
+// path").
+#pragma once
+
+#include "suitkf/estimator/joint_constraints.hpp"
+#include "suitkf/estimator/skeleton_filter.hpp"
+
+namespace suitkf {
+
+// Consistency gate of the worn suit's constraint rows, in standard deviations of the estimate: a
+// row whose violation is beyond 2 sigma fades out and is gone at 4 (Hampel's redescending
+// influence; 2 sigma passes 95 % of a right model's violations in full).
+constexpr float kWornSuitConstraintGate = 2.0f;
+// The adaptation's time constant: a quarter of a stride (a walking stride lasts about a second),
+// so that the model error follows a joint's angle through the stride.
+constexpr float kWornSuitAdaptTimeS = 0.25f;
+
+constexpr FilterSettings worn_suit_filter_settings(float sensor_noise_deg) {
+  FilterSettings s = sensor_noise_settings(sensor_noise_deg);
+  s.constraint_stage = ConstraintStage::kOnOutput;
+  return s;
+}
+
+// Ball-joint ranges are off: a ball joint's rotation-vector components are not its anatomical
+// angles, and where the suit has no sensor on a segment (L5, L3, T12, Neck) the next sensed joint
+// carries the whole chain's rotation against a range written for one joint's share.
+constexpr ConstraintSettings worn_suit_constraint_settings() {
+  ConstraintSettings c;
+  c.ball_joint_ranges = false;
+  c.gate = kWornSuitConstraintGate;
+  c.adapt_time_s = kWornSuitAdaptTimeS;
+  c.two_axis_hold_band = true;
+  return c;
+}
+
+}  // namespace suitkf
