@@ -5,6 +5,8 @@ suitkf_add_test(rotation_filter_test SOURCES rotation_filter_test.cpp LIBS suitk
 suitkf_add_test(parent_reference_test SOURCES parent_reference_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(body_model_test SOURCES body_model_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(joint_constraints_test SOURCES joint_constraints_test.cpp LIBS suitkf::estimator LABELS unit)
+suitkf_add_test(output_constraints_test SOURCES output_constraints_test.cpp LIBS suitkf::estimator
+                LABELS unit)
 suitkf_add_test(estimator_foot_contact_test SOURCES foot_contact_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(fixed_point_test SOURCES fixed_point_test.cpp LIBS suitkf::estimator LABELS unit)
 # The filter's paths of a core without SIMD (Cortex-M), on the host: Eigen not vectorising.

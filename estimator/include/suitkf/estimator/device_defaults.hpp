@@ -11,9 +11,10 @@
 namespace suitkf {
 
 // Consistency gate of the worn suit's constraint rows, in standard deviations of the estimate: a
-// row whose violation is beyond 2 sigma fades out and is gone at 4 (Hampel's redescending
-// influence; 2 sigma passes 95 % of a right model's violations in full).
-constexpr float kWornSuitConstraintGate = 2.0f;
+// row acts in full up to 1 sigma, fades out beyond and is gone at 2 sigma (a right model's
+// violation is within 2 sigma 95 % of the time). Scanned on the device path (docs/results.md):
+// 0.5, 1, 1.5, 2 and off; the lower, the safer where the model is wrong, 1 and 0.5 alike.
+constexpr float kWornSuitConstraintGate = 1.0f;
 // The adaptation's time constant: a quarter of a stride (a walking stride lasts about a second),
 // so that the model error follows a joint's angle through the stride.
 constexpr float kWornSuitAdaptTimeS = 0.25f;
