@@ -53,7 +53,7 @@ TEST(OutputConstraints, HeldBandRowIsTheGradientOfTheOffPlaneAngleWithTheBandHel
 }
 
 TEST(OutputConstraints, GateShareIsOneWithinTheGateAndFadesToZeroAtTwice) {
-  const double s = 4.0;  // sigma 2
+  const double s = 4.0;                               // sigma 2
   EXPECT_EQ(detail::gate_share(100.0, s, 0.0), 1.0);  // off
   EXPECT_EQ(detail::gate_share(2.0, s, 1.0), 1.0);    // at 1 sigma
   EXPECT_EQ(detail::gate_share(-1.0, s, 1.0), 1.0);
@@ -70,8 +70,7 @@ TEST(OutputConstraints, PosteriorCopyUpdatesAsTheFilterItselfWould) {
   RotationNoise<double> noise{1e-6, 1e-2, 0, 1e-3};
   for (int k = 0; k < 5; ++k) {
     f.predict(noise, 0.01);
-    f.update_quaternion(rotation_increment<double>(Vec3<double>(0.31, 0.5 + 0.01 * k, -0.2)),
-                        1e-3);
+    f.update_quaternion(rotation_increment<double>(Vec3<double>(0.31, 0.5 + 0.01 * k, -0.2)), 1e-3);
   }
   QuaternionPosterior<double> copy(f.quaternion(), quaternion_covariance_of<double>(f));
   EXPECT_LT((copy.covariance() - f.covariance().topLeftCorner<4, 4>()).norm(), 1e-15);
@@ -170,7 +169,8 @@ FilterSettings worn(ConstraintStage stage = ConstraintStage::kOnOutput) {
 
 TEST(OutputConstraints, TheFilterStateIsThatOfTheFilterWithoutConstraints) {
   const Vec3<double> axis(1, 0, 0);
-  const HingeRun free = run_hinge<double>(axis, axis, false, worn(), worn_suit_constraint_settings());
+  const HingeRun free =
+      run_hinge<double>(axis, axis, false, worn(), worn_suit_constraint_settings());
   const HingeRun on = run_hinge<double>(axis, axis, true, worn(), worn_suit_constraint_settings());
   ASSERT_EQ(free.child_states.size(), on.child_states.size());
   for (size_t k = 0; k < free.child_states.size(); ++k)
@@ -198,9 +198,9 @@ TEST(OutputConstraints, AHingeTable20DegreesOffTheWearersAxisCostsNothingWhereTh
   const double on =
       run_hinge<double>(true_axis, table_axis, true, worn(), worn_constraints).joint_error_deg;
   ConstraintSettings paper;  // the paper's stiff rows in the filter, no gate, no adaptation
-  const double fed_back = run_hinge<double>(true_axis, table_axis, true,
-                                            worn(ConstraintStage::kInFilter), paper)
-                              .joint_error_deg;
+  const double fed_back =
+      run_hinge<double>(true_axis, table_axis, true, worn(ConstraintStage::kInFilter), paper)
+          .joint_error_deg;
   EXPECT_LT(on, 1.03 * free) << on << " vs " << free;
   EXPECT_GT(fed_back, 2.0 * free) << fed_back << " vs " << free;  // what the adaptation prevents
   RecordProperty("free_deg", std::to_string(free));

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/edit/clip_filter.hpp"
@@ -282,6 +283,36 @@ TYPED_TEST(SkeletonFilterGate, AStepIsReacquiredWithinTheSetNumberOfFrames) {
   const Quat<double> now = turned(truth_frame(259, 100, false), 40).sensors[1].q_world_sensor;
   EXPECT_LT(angle_between_rad(Quat<double>(f.q_world_segment(1).template cast<double>()), now),
             0.01);
+}
+
+// A burst of unrelated outliers (random orientations, a sensor's garbage) is never taken for a
+// real step: no two of them follow each other as a motion can, so none starts the segment afresh
+// (a rare one may pass the gate once the prediction's variance has grown); the real samples after
+// the burst do, and the segment is back on them within the re-acquisition's frames.
+TYPED_TEST(SkeletonFilterGate, ABurstOfUnrelatedOutliersIsNeverReacquired) {
+  using S = TypeParam;
+  TwoSegments body;
+  const FilterSettings settings = gated_settings();
+  SkeletonFilter<S, 4> f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  for (int k = 0; k < 200; ++k) f.step(frame_as<S>(truth_frame(k, 100, false)));
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  int rejected = 0;
+  for (int k = 200; k < 220; ++k) {  // 0.2 s of random orientations on segment 1
+    FrameInput<double, 4> in = truth_frame(k, 100, false);
+    in.sensors[1].q_world_sensor = Quat<double>(g(rng), g(rng), g(rng), g(rng)).normalized();
+    f.step(frame_as<S>(in));
+    rejected += f.report(1).status == SampleStatus::kRejectedOutlier;
+  }
+  EXPECT_EQ(f.reacquisitions(), 0u);
+  EXPECT_GE(rejected, 15);
+  const int back = 220 + settings.outlier_reacquire_frames + 1;
+  for (int k = 220; k < back; ++k) f.step(frame_as<S>(truth_frame(k, 100, false)));
+  EXPECT_LE(f.reacquisitions(), 1u);
+  const Quat<double> truth = truth_frame(back - 1, 100, false).sensors[1].q_world_sensor;
+  EXPECT_LT(angle_between_rad(Quat<double>(f.q_world_segment(1).template cast<double>()), truth),
+            0.03);
 }
 
 TEST(SkeletonFilter, AnOutageLongerThanTheGateAllowsIsReacquired) {

@@ -9,6 +9,7 @@ namespace suitkf::cli {
 
 int run_bench_accuracy(int argc, char** argv);  // cmd_bench_accuracy.cpp
 int run_bench_soak(int argc, char** argv);      // cmd_bench_soak.cpp
+int run_bench_device(int argc, char** argv);    // cmd_bench_device.cpp
 
 int run_bench(int argc, char** argv) {
   if (argc >= 1 && std::strcmp(argv[0], "estimator") == 0)
@@ -20,6 +21,7 @@ int run_bench(int argc, char** argv) {
 #ifdef SUITKF_HAVE_BENCH_LOGGING
   if (argc >= 1 && std::strcmp(argv[0], "logging") == 0)
     return run_bench_logging(argc - 1, argv + 1);
+  if (argc >= 1 && std::strcmp(argv[0], "device") == 0) return run_bench_device(argc - 1, argv + 1);
 #endif
 #ifdef SUITKF_HAVE_SOAK
   if (argc >= 1 && std::strcmp(argv[0], "soak") == 0) return run_bench_soak(argc - 1, argv + 1);
@@ -31,7 +33,9 @@ int run_bench(int argc, char** argv) {
       "       suitkf bench firmware [--json] [--frames N] [--warmup W] [--first-row R] "
       "[--no-build]\n"
       "       suitkf bench soak [--hours H | --seconds S] [--rate HZ] [--seed N] [--json]\n"
-      "       suitkf bench logging [--suits N] [--seconds S] [--rate HZ] [--json]\n",
+      "       suitkf bench logging [--suits N] [--seconds S] [--rate HZ] [--json]\n"
+      "       suitkf bench device [--json] [--boards B,B...] [--clips A.bvh,...] [--noise-deg D]\n"
+      "                           [--seed N] [--data DIR]\n",
       stderr);
   return 2;
 }

@@ -53,14 +53,14 @@ struct ConstraintSettings {
   // function, Hampel et al., "Robust Statistics", 1986, ch. 2.6).
   float gate = 0.0f;
   // Time constant (s) of the DOF and range rows' adaptation to the wearer (0: off; with the
-  // constraints on the output only). The filter keeps running means of the rows' squared violations E^2 and of
-  // their variances in the estimate s: where the body model holds, E^2 averages s; what it
-  // averages beyond is the model's error b^2 = mean(E^2) - mean(s), a subject's knee axis off the
-  // table's, which then becomes the rows' uncertainty, so that each removes the share
-  // s / (s + b^2) of its violation (the least-squares share for a violation of variance b^2), all
-  // of it where the model is right and little where it is not. Covariance matching: R. K. Mehra,
-  // "On the identification of variances and adaptive Kalman filtering", IEEE Trans. Automatic
-  // Control 15(2), 1970. A quarter of a second follows a joint's angle through a stride.
+  // constraints on the output only). The filter keeps running means of the rows' squared violations
+  // E^2 and of their variances in the estimate s: where the body model holds, E^2 averages s; what
+  // it averages beyond is the model's error b^2 = mean(E^2) - mean(s), a subject's knee axis off
+  // the table's, which then becomes the rows' uncertainty, so that each removes the share s / (s +
+  // b^2) of its violation (the least-squares share for a violation of variance b^2), all of it
+  // where the model is right and little where it is not. Covariance matching: R. K. Mehra, "On the
+  // identification of variances and adaptive Kalman filtering", IEEE Trans. Automatic Control
+  // 15(2), 1970. A quarter of a second follows a joint's angle through a stride.
   float adapt_time_s = 0.0f;
   // The two-axis DOF row linearised with its band held at the current angles
   // (two_axis_dof_constraint_held_band): its correction removes the off-plane rotation and leaves
@@ -363,8 +363,8 @@ void apply_joint_constraints(Filter& f, const JointAxes<S>& j, const ConstraintW
           c.two_axis_hold_band
               ? two_axis_dof_constraint_held_band(f.quaternion(), j.allowed[0], j.allowed[1],
                                                   j.forbidden[0], c.weight)
-              : two_axis_dof_constraint(f.quaternion(), j.allowed[0], j.allowed[1],
-                                        j.forbidden[0], c.weight);
+              : two_axis_dof_constraint(f.quaternion(), j.allowed[0], j.allowed[1], j.forbidden[0],
+                                        c.weight);
       if (row.error != S(0)) apply(row, c.uncertainty + model_variance, true);
     }
   } else if (c.dof) {

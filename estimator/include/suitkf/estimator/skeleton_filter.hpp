@@ -8,6 +8,7 @@
 // caller (a constexpr table in flash on the MCU) and must outlive the filter.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "suitkf/estimator/body_model.hpp"
@@ -75,9 +76,11 @@ struct FilterSettings {
   // (kRejectedOutlier). It needs r to be the sensor's real variance (sensor_noise_settings): the
   // default motion-resolution uncertainty 0.005 is so wide that the gate passes 45-degree jumps.
   float outlier_gate = 0.0f;
-  // A segment whose samples have been rejected or missing for this many frames takes the next
-  // sample that fails the gate as a fresh start (re-acquisition after a real fast motion or a
-  // long outage): the gate costs at most this many frames of a genuine step.
+  // Re-acquisition after a real fast motion: a sample that fails the gate after this many failing
+  // samples in a row, each within one step's largest rotation (kMaxRotationPerStepRad) of the
+  // one before, is a fresh start; so is the first failing sample after this many frames without
+  // any (a long outage). The gate costs at most this many frames of a genuine step, and a burst
+  // of unrelated outliers (a sensor's garbage) is never taken for one: it is predicted through.
   uint16_t outlier_reacquire_frames = 4;
   // Speed-dependent process noise (0: off, the rate's process noise is constant). Otherwise each
   // segment's rate process noise is process_noise_rate (1 + (|Omega| / this)^2), Omega its
@@ -189,6 +192,10 @@ class SkeletonFilter {
     gate_quarter_ = S(settings.outlier_gate * settings.outlier_gate / 4.0f);
     gate_on_ = settings.outlier_gate > 0.0f;
     reacquire_frames_ = settings.outlier_reacquire_frames;
+    {
+      const float s = std::sin(float(kMaxRotationPerStepRad) / 4.0f);
+      max_step2_ = S(4.0f * s * s);
+    }
     speed_on_ = settings.process_noise_speed_rad_s > 0.0f;
     parent_sample_ = settings.parent_sample_reference;
     on_output_ = settings.constraint_stage == ConstraintStage::kOnOutput;
@@ -208,6 +215,8 @@ class SkeletonFilter {
       mounted_identity_[i] = m[0] == 1.0f && m[1] == 0.0f && m[2] == 0.0f && m[3] == 0.0f;
       reports_[i] = SegmentReport{};
       adaptation_[i] = ConstraintAdaptation<S>{};
+      failing_run_[i] = 0;
+      last_failing_[i] = quat_identity<S>();
       reacquisitions_ = 0;
       rotation_[i].reset(quat_identity<S>(), S(1), S(settings.initial_rate_variance));
       q_world_[i] = quat_identity<S>();
@@ -422,7 +431,7 @@ class SkeletonFilter {
       }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
       const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
-      const Gate gate = report.initialized ? gate_check(f, z, r, report) : kPass;
+      const Gate gate = report.initialized ? gate_check(i, f, z, r, report) : kPass;
       const bool fresh_start = !report.initialized || gate == kReacquire;
       if (sampled != nullptr) {
         sampled->q_world = q_world_segment;
@@ -493,18 +502,31 @@ class SkeletonFilter {
   enum Gate : uint8_t { kPass, kReject, kReacquire };
 
   // The outlier gate on the predicted state: |y|^2 against gate^2 tr(S) / 4, S = P_qq(-) + r I4,
-  // about 20 operations. A segment that has gone reacquire_frames_ frames without an accepted
-  // sample starts afresh from a failing one instead.
-  Gate gate_check(const SegmentFilter& f, const Quat<S>& z, S r,
-                  const SegmentReport& report) const {
+  // about 20 operations. A failing sample starts the segment afresh after reacquire_frames_
+  // failing ones in a row that follow each other as a motion can (a real step), or after as many
+  // frames without any sample (an outage).
+  Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& z, S r,
+                  const SegmentReport& report) {
     if (!gate_on_) return kPass;
     const Quat<S> q = f.quaternion();
     const Quat<S> y = nearest_sign(z, q) - q;
-    const auto p = f.covariance();
     static constexpr S kFour = S(4);
-    const S trace = p(0, 0) + p(1, 1) + p(2, 2) + p(3, 3) + kFour * r;
-    if (!(y.squaredNorm() > gate_quarter_ * trace)) return kPass;
-    return report.stale_frames < reacquire_frames_ ? kReject : kReacquire;
+    const S trace = f.quaternion_variance() * kFour + kFour * r;
+    if (!(y.squaredNorm() > gate_quarter_ * trace)) {
+      failing_run_[i] = 0;
+      return kPass;
+    }
+    const bool outage = failing_run_[i] == 0 && report.stale_frames >= reacquire_frames_;
+    const bool follows =
+        failing_run_[i] > 0 &&
+        (nearest_sign(z, last_failing_[i]) - last_failing_[i]).squaredNorm() <= max_step2_;
+    failing_run_[i] = follows ? uint16_t(failing_run_[i] + 1) : uint16_t(1);
+    last_failing_[i] = z;
+    if (outage || failing_run_[i] > reacquire_frames_) {
+      failing_run_[i] = 0;
+      return kReacquire;
+    }
+    return kReject;
   }
 
   SampleStatus check(const Segment& seg, const SensorSample<S>& sample) const {
@@ -534,14 +556,18 @@ class SkeletonFilter {
   S gate_quarter_ = S(0);  // outlier_gate^2 / 4
   bool gate_on_ = false;
   uint16_t reacquire_frames_ = 0;
+  // |q1 - q2|^2 of two unit quaternions kMaxRotationPerStepRad apart: 4 sin^2(angle / 4).
+  S max_step2_ = S(0);
+  uint16_t failing_run_[N] = {};  // failing samples in a row, each following the one before
+  Quat<S> last_failing_[N];
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
   bool speed_on_ = false;
-  bool parent_sample_ = false;  // parent_sample_reference
-  bool on_output_ = false;      // constraint_stage == kOnOutput
+  bool parent_sample_ = false;             // parent_sample_reference
+  bool on_output_ = false;                 // constraint_stage == kOnOutput
   ConstraintAdaptation<S> adaptation_[N];  // each joint's model error (adapt_time_s)
-  bool blend_ = false;          // parent_reference_blend (with parent_sample_reference)
-  S inv_speed2_ = S(0);         // 1 / speed^2
-  S max_speed2_ = S(0);         // (cap speed)^2, (rad/s)^2
+  bool blend_ = false;                     // parent_reference_blend (with parent_sample_reference)
+  S inv_speed2_ = S(0);                    // 1 / speed^2
+  S max_speed2_ = S(0);                    // (cap speed)^2, (rad/s)^2
   SegmentFilter rotation_[N];
   RotationNoise<S> noise_{};  // process and gyro noise, shared by all segments
   S uncertainty_[N];          // the per-segment measurement uncertainty
