@@ -25,4 +25,5 @@ if(TARGET suitkf::simrun)
   suitkf_add_test(sim_host_test SOURCES sim_host_test.cpp LIBS suitkf::simrun LABELS unit)
   suitkf_add_test(sim_sensor_model_test SOURCES sim_sensor_model_test.cpp LIBS suitkf::simrun
                   LABELS unit)
+  suitkf_add_test(device_bench_test SOURCES device_bench_test.cpp LIBS suitkf::simrun LABELS unit)
 endif()

@@ -17,6 +17,7 @@
 #include "bench/dense_baseline.hpp"
 #include "bench/monolithic_ekf.hpp"
 #include "bench/suit_input.hpp"
+#include "suitkf/estimator/device_defaults.hpp"
 #include "suitkf/estimator/fixed_point.hpp"
 #include "suitkf/estimator/skeleton_filter.hpp"
 #include "suitkf/estimator/topologies/suit23_joints.hpp"
@@ -111,6 +112,7 @@ struct Hierarchical {
   const BodyModel<N>* model;
   FilterSettings settings;
   bool constrained = false;  // the model's joint constraints at their default weight (1)
+  ConstraintSettings constraint_settings{};
   std::unique_ptr<SkeletonFilter<S, N>> f = std::make_unique<SkeletonFilter<S, N>>();
   std::unique_ptr<ConstraintTable<S, N>> table = std::make_unique<ConstraintTable<S, N>>();
   void reset_filter() {
@@ -118,7 +120,7 @@ struct Hierarchical {
       f->configure(model, settings);
       return;
     }
-    table->configure(*model, ConstraintSettings{});
+    table->configure(*model, constraint_settings);
     f->configure(model, settings, table.get());
   }
   void step(const FrameInput<S, N>& in) { f->step(in); }
@@ -147,10 +149,11 @@ struct Monolithic {
 // SkeletonFilter<double> on the same input: the reference each variant's accuracy is taken against.
 Reference double_reference(const BodyModel<N>& model, const FilterSettings& settings,
                            bool constrained, const std::vector<FrameInput<double, N>>& in,
-                           const std::vector<int>& sensed, int frames) {
+                           const std::vector<int>& sensed, int frames,
+                           const ConstraintSettings& constraint_settings = {}) {
   Reference ref;
   ref.sensed = sensed;
-  Hierarchical<double> h{&model, settings, constrained};
+  Hierarchical<double> h{&model, settings, constrained, constraint_settings};
   h.reset_filter();
   ref.q.reserve(size_t(frames) * sensed.size());
   for (int k = 0; k < frames; ++k) {
@@ -256,6 +259,14 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
   BodyModel<N> jointed = model;
   topologies::apply_joints(jointed.segments, topologies::kSuit23Joints, N);
   const Reference ref_c = double_reference(jointed, settings, true, in_d, sensed, frames);
+  // The boards' worn-suit settings (device_defaults.hpp): the constraints on the published
+  // estimate, adapted to the wearer.
+  // (boards/common/suit_definition.hpp: kSuitSensorNoiseDeg, the Xsens sensors' 2 degrees.)
+  FilterSettings worn = worn_suit_filter_settings(2.0f);
+  worn.rate_hz = settings.rate_hz;
+  const ConstraintSettings worn_constraints = worn_suit_constraint_settings();
+  const Reference ref_w =
+      double_reference(jointed, worn, true, in_d, sensed, frames, worn_constraints);
 
   std::vector<Result> results;
   {
@@ -278,6 +289,14 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
     results.push_back(measure("fixed+joints", xc, in_x, frames, ref_c));
     results.back().note =
         "Fixed32, kSuit23Joints constraints at weight 1, against double with them";
+    Hierarchical<float> hw{&jointed, worn, true, worn_constraints};
+    results.push_back(measure("float+worn", hw, in_f, frames, ref_w));
+    results.back().note =
+        "float, the boards' worn-suit settings (constraints on the output), against double";
+    Hierarchical<Fixed32> xw{&jointed, worn, true, worn_constraints};
+    results.push_back(measure("fixed+worn", xw, in_x, frames, ref_w));
+    results.back().note =
+        "Fixed32, the boards' worn-suit settings (constraints on the output), against double";
   }
   {
     Dense d{&model, settings};
