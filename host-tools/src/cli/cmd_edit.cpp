@@ -17,6 +17,7 @@
 #include "suitkf/edit/clip_filter.hpp"
 #include "suitkf/edit/clip_noise.hpp"
 #include "suitkf/edit/clip_splice.hpp"
+#include "suitkf/estimator/device_defaults.hpp"
 #include "suitkf/io/joint_file.hpp"
 #include "suitkf/log/log_export.hpp"
 #include "suitkf/log/log_reader.hpp"
@@ -45,6 +46,10 @@ constexpr const char* kEditUsage =
     "  --constraints default|off|FILE\n"
     "                      joint constraints: the shipped defaults (CMU skeleton), none, or a\n"
     "                      joint file (data/constraints/README.md; default: default)\n"
+    "  --constraint-stage output|filter\n"
+    "                      where the constraints act: on the published motion, each joint's\n"
+    "                      rows adapted to how far the clip's joint is from its table (default),\n"
+    "                      or in the filter's state as the paper's pseudo-measurements\n"
     "  --weight W          constraint weight, the length of v (default 1)\n"
     "  --contact auto|off  foot contact from the motion itself (default: auto)\n"
     "  --smoother rts|none offline Rauch-Tung-Striebel smoother, no lag (default: none;\n"
@@ -180,7 +185,7 @@ int run_edit(int argc, char** argv) {
   std::string error;
   const bool show_progress = !args.take_flag("--quiet") && isatty(STDERR_FILENO);
   std::optional<std::string> out_path, uncertainty, position_uncertainty, process_noise, noise_deg,
-      sensor_noise, seed, constraints, weight, contact, smoother, transition, at, length;
+      sensor_noise, seed, constraints, stage, weight, contact, smoother, transition, at, length;
   if (!args.take_value("-o", &out_path, &error) ||
       !args.take_value("--uncertainty", &uncertainty, &error) ||
       !args.take_value("--position-uncertainty", &position_uncertainty, &error) ||
@@ -189,6 +194,7 @@ int run_edit(int argc, char** argv) {
       !args.take_value("--noise-deg", &noise_deg, &error) ||
       !args.take_value("--seed", &seed, &error) ||
       !args.take_value("--constraints", &constraints, &error) ||
+      !args.take_value("--constraint-stage", &stage, &error) ||
       !args.take_value("--weight", &weight, &error) ||
       !args.take_value("--contact", &contact, &error) ||
       !args.take_value("--smoother", &smoother, &error) ||
@@ -266,6 +272,17 @@ int run_edit(int argc, char** argv) {
   if (constraints && *constraints != "off" && *constraints != "default") {
     if (!load_joint_overrides(*constraints, truth, options.units, &options.joint_overrides))
       return 2;
+  }
+  if (!stage || *stage == "output") {
+    // On the output, adapted to the clip's own joints: a subject whose knees hinge off the
+    // table's is not dragged onto it (docs/design.md, "Where they act"). Every joint of a clip is
+    // measured, so the ball joints keep their ranges (the worn suit's reason to drop them is its
+    // unsensed spine and neck segments).
+    options.settings.constraint_stage = ConstraintStage::kOnOutput;
+    options.constraint_settings = worn_suit_constraint_settings();
+    options.constraint_settings.ball_joint_ranges = true;
+  } else if (*stage != "filter") {
+    return usage_error("--constraint-stage takes output or filter");
   }
   if (weight) {
     if (!Args::to_double("--weight", *weight, &value, &error)) return usage_error(error);

@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <memory>
 
+#include "suitkf/estimator/output_constraints.hpp"
+
 namespace suitkf::edit {
 namespace {
 
@@ -38,16 +40,22 @@ Prediction predict(const ForwardStep& s, const RotationNoise<double>& noise, dou
   return out;
 }
 
-// x_s(t) = x(+)(t) + C (x_s(t+1) - x(-)(t+1)), C = P(+)(t) F^T P(-)(t+1)^-1 (a Cholesky solve).
+// x_s(t) = x(+)(t) + C (x_s(t+1) - x(-)(t+1)), C = P(+)(t) F^T P(-)(t+1)^-1 (a Cholesky solve);
+// with `covariances`, also P_s(t) = P(+)(t) + C (P_s(t+1) - P(-)(t+1)) C^T (for the constraints on
+// the output, which weigh the smoothed estimate by its covariance).
 void smooth_backward(const std::vector<ForwardStep>& forward, const RotationNoise<double>& noise,
-                     double dt, std::vector<Vec7d>* smoothed) {
+                     double dt, std::vector<Vec7d>* smoothed,
+                     std::vector<Mat7d>* covariances = nullptr) {
   const int frames = static_cast<int>(forward.size());
   smoothed->assign(frames, Vec7d::Zero());
+  if (covariances != nullptr) covariances->assign(frames, Mat7d::Zero());
   if (frames == 0) return;
   (*smoothed)[frames - 1] = forward[frames - 1].x;
+  if (covariances != nullptr) (*covariances)[frames - 1] = forward[frames - 1].p;
   for (int t = frames - 2; t >= 0; --t) {
     if (!forward[t].initialized || !forward[t + 1].initialized) {
       (*smoothed)[t] = forward[t].x;
+      if (covariances != nullptr) (*covariances)[t] = forward[t].p;
       continue;
     }
     const Prediction next = predict(forward[t], noise, dt);
@@ -57,6 +65,10 @@ void smooth_backward(const std::vector<ForwardStep>& forward, const RotationNois
     Vec7d x = forward[t].x + gain * delta;
     x.head<4>() = normalized<double>(x.head<4>());
     (*smoothed)[t] = x;
+    if (covariances != nullptr) {
+      const Mat7d p = forward[t].p + gain * ((*covariances)[t + 1] - next.p) * gain.transpose();
+      (*covariances)[t] = (p + p.transpose()) / 2;
+    }
   }
 }
 
@@ -76,34 +88,54 @@ Status smooth_sequence(const BodyModel<kMaxSegments>& model, const FilterSetting
   out->q_world_segment.assign(size_t(frame_count) * n, quat_identity<double>());
   out->root_position_m.assign(frame_count, Vec3<double>::Zero());
   std::vector<Vec3<double>> rate_world(size_t(frame_count) * n, Vec3<double>::Zero());
+  // With the constraints on the output (FilterSettings::constraint_stage) the smoothed states run
+  // unconstrained and are the children's references, as in the causal filter; what is published
+  // is each smoothed posterior after its joint's rows (output_constraints.hpp).
+  const bool on_output =
+      constraints != nullptr && settings.constraint_stage == ConstraintStage::kOnOutput;
+  std::vector<Quat<double>> state_world(on_output ? size_t(frame_count) * n : 0);
+  std::vector<Quat<double>>& reference_world = on_output ? state_world : out->q_world_segment;
 
   std::vector<ForwardStep> forward(frame_count);
   std::vector<Vec7d> smoothed;
+  std::vector<Mat7d> smoothed_p;
   for (int i = 0; i < n; ++i) {
     const int parent = model.segments[i].parent;
     for (int t = 0; t < frame_count; ++t) {
       if (t < int(frame_uncertainty.size()))
         filter->set_measurement_uncertainty(i, frame_uncertainty[t]);
       const size_t pi = size_t(t) * n + size_t(parent < 0 ? 0 : parent);
-      filter->step_segment_with_parent(
-          i, frames[t].sensors[i], parent < 0 ? quat_identity<double>() : out->q_world_segment[pi],
-          parent < 0 ? Vec3<double>::Zero() : rate_world[pi]);
+      filter->step_segment_with_parent(i, frames[t].sensors[i],
+                                       parent < 0 ? quat_identity<double>() : reference_world[pi],
+                                       parent < 0 ? Vec3<double>::Zero() : rate_world[pi]);
       forward[t] = ForwardStep{filter->report(i).initialized, filter->rotation_filter(i).state(),
                                filter->rotation_filter(i).covariance(),
                                filter->process_noise_factor(filter->rotation_filter(i).rate())};
     }
-    smooth_backward(forward, filter->rotation_noise(), dt, &smoothed);
+    const bool project =
+        on_output && has_output_rows(constraints->axes[i], constraints->weights[i]);
+    smooth_backward(forward, filter->rotation_noise(), dt, &smoothed,
+                    project ? &smoothed_p : nullptr);
+    ConstraintAdaptation<double> adaptation;
     for (int t = 0; t < frame_count; ++t) {
       const size_t k = size_t(t) * n + size_t(i);
       const Quat<double> q = smoothed[t].head<4>();
       const Vec3<double> rate = smoothed[t].tail<3>();
-      out->q_parent_segment[k] = q;
+      const Quat<double> published =
+          project && forward[t].initialized
+              ? constrained_output<double>(q, smoothed_p[t].topLeftCorner<4, 4>(),
+                                           constraints->axes[i], constraints->weights[i], dt,
+                                           &adaptation)
+              : q;
+      out->q_parent_segment[k] = published;
       if (parent < 0) {
-        out->q_world_segment[k] = q;
+        out->q_world_segment[k] = published;
+        if (on_output) state_world[k] = q;
         rate_world[k] = rate;
       } else {
         const size_t pk = size_t(t) * n + size_t(parent);
-        out->q_world_segment[k] = multiply(out->q_world_segment[pk], q);
+        out->q_world_segment[k] = multiply(out->q_world_segment[pk], published);
+        if (on_output) state_world[k] = multiply(state_world[pk], q);
         rate_world[k] = rate + rotate_inverse(q, rate_world[pk]);
       }
     }

@@ -298,6 +298,10 @@ class SkeletonFilter {
   // pseudo-measurement (the joint-position constraint of METHOD.md 2.4) with the others held
   // constant, then its joint constraints again; the chain's global orientations follow.
   void reconcile_contacts(uint8_t contacts) {
+    if (on_output_) {
+      reconcile_contacts_on_output(contacts);
+      return;
+    }
     const ConstraintTable<S, N>& t = *constraints_;
     for (int c = 0; c < t.contact_count; ++c) {
       if (!(contacts & (1u << c)) || !t.anchored[c]) continue;
@@ -327,24 +331,67 @@ class SkeletonFilter {
           row.jacobian.template head<4>() = jacobian.row(axis).transpose();
           rotation_[seg].constrain(row, t.contact_variance);
         }
-        if (!on_output_) {
-          apply_joint_constraints(rotation_[seg], t.axes[seg], t.weights[seg]);
-          rotation_[seg].renormalise();
-        }
+        apply_joint_constraints(rotation_[seg], t.axes[seg], t.weights[seg]);
+        rotation_[seg].renormalise();
         refresh_world_below(seg);
       }
     }
   }
 
-  // Recomposes the global orientations of a segment and of everything below it.
-  void refresh_world_below(int segment) {
+  // The same with the constraints on the output: the contact rows act, like the joint rows, on a
+  // copy of each chain segment's posterior (the published rotation), never on the filter state.
+  void reconcile_contacts_on_output(uint8_t contacts) {
+    const ConstraintTable<S, N>& t = *constraints_;
+    Quat<S> corrected[N];
+    bool has_corrected[N] = {};
+    for (int c = 0; c < t.contact_count; ++c) {
+      if (!(contacts & (1u << c)) || !t.anchored[c]) continue;
+      const int foot = t.contact_segment[c];
+      int chain[N];
+      int length = 0;
+      for (int i = foot; i > 0; i = model_->segments[i].parent) chain[length++] = i;
+      Quat<S> q_rel[N];
+      for (int i = 0; i < count(); ++i) q_rel[i] = q_parent_segment(i);
+      for (int k = length - 1; k >= 0; --k) {
+        const int seg = chain[k];
+        if (!reports_[seg].initialized) continue;
+        Vec3<S> target = t.anchor[c];
+        target[t.up_axis] = t.floor_height;
+        const Vec3<S> error = world_point(foot, t.contact_offset[c]) - target;
+        const Vec3<S> d = point_from_joint(*model_, q_rel, seg, foot, t.contact_offset[c]);
+        QuaternionPosterior<S> post(has_corrected[seg] ? corrected[seg] : q_rel[seg],
+                                    quaternion_covariance_of<S>(rotation_[seg]));
+        const Mat34<S> jacobian = rotation_matrix(q_world_[model_->segments[seg].parent]) *
+                                  rotated_vector_jacobian(post.quaternion(), d);
+        for (int axis = 0; axis < 3; ++axis) {
+          if (axis == t.up_axis) continue;  // height is the root's (a tilted capture floor)
+          post.constrain_quaternion(jacobian.row(axis).transpose(), error[axis],
+                                    t.contact_variance);
+        }
+        ConstraintWeights<S> rows = t.weights[seg];
+        rows.rate = false;
+        rows.unit_norm = false;
+        apply_joint_constraints(post, t.axes[seg], rows, adaptation_[seg].model_variance());
+        corrected[seg] = normalized(post.quaternion());
+        has_corrected[seg] = true;
+        refresh_world_below(seg, corrected, has_corrected);
+      }
+    }
+  }
+
+  // Recomposes the global orientations of a segment and of everything below it (with the
+  // constraints on the output: from `corrected` where given, else published afresh).
+  void refresh_world_below(int segment, const Quat<S>* corrected = nullptr,
+                           const bool* has_corrected = nullptr) {
     for (int i = segment; i < count(); ++i) {
       int a = i;
       while (a > segment) a = model_->segments[a].parent;
       if (a != segment) continue;
       const int16_t parent = model_->segments[i].parent;
       const Quat<S> q_world_parent = parent == kNoParent ? quat_identity<S>() : q_world_[parent];
-      q_world_[i] = multiply(q_world_parent, published(i));
+      const Quat<S> rel =
+          has_corrected != nullptr && has_corrected[i] ? corrected[i] : published(i);
+      q_world_[i] = multiply(q_world_parent, rel);
     }
   }
 
