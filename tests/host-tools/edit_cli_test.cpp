@@ -110,6 +110,40 @@ TEST(EditCli, ReportShowsLessJitterThanTheNoisyInput) {
   EXPECT_LT(filtered, noisy / 2) << r.output;
 }
 
+// The "RMS joint-angle error" line of --report: the filtered figure.
+double reported_joint_error(const std::string& output) {
+  std::istringstream lines(output);
+  std::string line;
+  double noisy = 0, filtered = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("RMS joint-angle error", 0) != 0) continue;
+    std::istringstream numbers(line.substr(line.rfind(')') + 1));
+    numbers >> noisy >> filtered;
+  }
+  return filtered;
+}
+
+// A subject the CMU joint table was not written for (subject 6): in the filter the constraints
+// double its error (docs/results.md), on the output they lower it, causal and smoothed.
+TEST(EditCli, OnAnotherSubjectTheConstraintsOnTheOutputBeatNoneAndTheFedBackOnes) {
+  const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/06_01.bvh";
+  for (const std::string smoother : {"none", "rts"}) {
+    SCOPED_TRACE(smoother);
+    const std::string base = "edit " + in + " -o " + temp_path("stage.bvh") +
+                             " --noise-deg 2 --seed 1 --report --smoother " + smoother;
+    const CliRun out = run_cli(base), in_filter = run_cli(base + " --constraint-stage filter"),
+                 none = run_cli(base + " --constraints off");
+    ASSERT_EQ(out.exit_code, 0) << out.output;
+    ASSERT_EQ(in_filter.exit_code, 0) << in_filter.output;
+    ASSERT_EQ(none.exit_code, 0) << none.output;
+    const double e_out = reported_joint_error(out.output);
+    EXPECT_GT(e_out, 0) << out.output;
+    EXPECT_LT(e_out, reported_joint_error(none.output));
+    EXPECT_LT(e_out, reported_joint_error(in_filter.output));
+  }
+  EXPECT_EQ(run_cli("edit " + in + " -o x.bvh --constraint-stage sideways").exit_code, 2);
+}
+
 TEST(EditCli, SensorNoiseTuningSmoothesTheNoisyInputToo) {
   const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
   const CliRun r = run_cli("edit " + in + " -o " + temp_path("sensor_noise.bvh") +
