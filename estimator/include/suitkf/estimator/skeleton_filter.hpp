@@ -467,7 +467,11 @@ class SkeletonFilter {
           mounted_identity_[i] ? q_world_sensor : multiply(q_world_sensor, q_sensor_segment_[i]);
       Quat<S> reference = q_world_parent;
       S r = uncertainty_[i];
-      if (parent_sample != nullptr && blend_ && report.initialized) {
+      const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
+      // The blend's weight assumes the orientation-only filter's gain (parent_reference.hpp); with
+      // a gyro the orientation's gain is a few thousandths, the blend does not pay
+      // (docs/results.md) and the parent's sample is the reference.
+      if (parent_sample != nullptr && blend_ && report.initialized && !has_rate) {
         const ParentReference<S> b = blended_parent_reference(
             q_world_parent, *parent_sample, parent_uncertainty, prior_variance, r);
         reference = b.q_world;
@@ -477,7 +481,6 @@ class SkeletonFilter {
         r += parent_uncertainty;
       }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
-      const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
       const Gate gate = report.initialized ? gate_check(i, f, z, r, report) : kPass;
       const bool fresh_start = !report.initialized || gate == kReacquire;
       if (sampled != nullptr) {
