@@ -315,6 +315,11 @@ TYPED_TEST(SkeletonFilterGate, ABurstOfUnrelatedOutliersIsNeverReacquired) {
             0.03);
 }
 
+TEST(SkeletonFilter, TheReacquisitionStepBoundIsItsDefinition) {
+  const double s = std::sin(kMaxRotationPerStepRad / 4);
+  EXPECT_NEAR(kMaxStepQuaternionDistance2, 4 * s * s, 1e-7);
+}
+
 TEST(SkeletonFilter, AnOutageLongerThanTheGateAllowsIsReacquired) {
   TwoSegments body;
   SkeletonFilter<double, 4> f;

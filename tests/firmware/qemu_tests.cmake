@@ -14,9 +14,9 @@ if(NOT SUITKF_ARM_GXX OR NOT SUITKF_QEMU_ARM)
 endif()
 
 set(SUITKF_QEMU_BOARDS
-# board; QEMU machine; toolchain; scalar; runner options (see qemu_runner.cpp for the weight 0)
+# board; QEMU machine; toolchain; scalar; runner options (qemu_runner.cpp: --constraint-weight)
     "mps2-an386|mps2-an386|cortex-m4f|float"
-    "mps2-an385|mps2-an385|cortex-m3|fixed|--constraint-weight|0"
+    "mps2-an385|mps2-an385|cortex-m3|fixed"
     "stm32f405|netduinoplus2|cortex-m4f|float")
 foreach(entry IN LISTS SUITKF_QEMU_BOARDS)
   string(REPLACE "|" ";" cfg "${entry}")

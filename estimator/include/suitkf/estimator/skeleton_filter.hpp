@@ -8,7 +8,6 @@
 // caller (a constexpr table in flash on the MCU) and must outlive the filter.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 
 #include "suitkf/estimator/body_model.hpp"
@@ -125,6 +124,11 @@ constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings b
   return base;
 }
 
+// |q1 - q2|^2 of two unit quaternions kMaxRotationPerStepRad (1 rad) apart, 4 sin^2(1 rad / 4):
+// a constant, so that no libm sine (whose last bit differs between the host's and newlib's) enters
+// the fixed-point image's arithmetic (skeleton_filter_test checks it against its definition).
+constexpr float kMaxStepQuaternionDistance2 = 0.24483487621f;
+
 enum SampleFlags : uint8_t { kHasOrientation = 1u << 0, kHasRate = 1u << 1 };
 
 template <class S>
@@ -192,10 +196,7 @@ class SkeletonFilter {
     gate_quarter_ = S(settings.outlier_gate * settings.outlier_gate / 4.0f);
     gate_on_ = settings.outlier_gate > 0.0f;
     reacquire_frames_ = settings.outlier_reacquire_frames;
-    {
-      const float s = std::sin(float(kMaxRotationPerStepRad) / 4.0f);
-      max_step2_ = S(4.0f * s * s);
-    }
+    max_step2_ = S(kMaxStepQuaternionDistance2);
     speed_on_ = settings.process_noise_speed_rad_s > 0.0f;
     parent_sample_ = settings.parent_sample_reference;
     on_output_ = settings.constraint_stage == ConstraintStage::kOnOutput;
