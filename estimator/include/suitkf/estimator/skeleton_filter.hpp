@@ -469,10 +469,7 @@ class SkeletonFilter {
       Quat<S> reference = q_world_parent;
       S r = uncertainty_[i];
       const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
-      // The blend's weight assumes the orientation-only filter's gain (parent_reference.hpp); with
-      // a gyro the orientation's gain is a few thousandths, the blend does not pay
-      // (docs/results.md) and the parent's sample is the reference.
-      if (parent_sample != nullptr && blend_ && report.initialized && !has_rate) {
+      if (parent_sample != nullptr && blend_ && report.initialized) {
         const ParentReference<S> b = blended_parent_reference(
             q_world_parent, *parent_sample, parent_uncertainty, prior_variance, r);
         reference = b.q_world;
@@ -482,7 +479,8 @@ class SkeletonFilter {
         r += parent_uncertainty;
       }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
-      const Gate gate = report.initialized ? gate_check(i, f, z, r, report) : kPass;
+      const Gate gate =
+          report.initialized ? gate_check(i, f, z, q_world_segment, r, report) : kPass;
       const bool fresh_start = !report.initialized || gate == kReacquire;
       if (sampled != nullptr) {
         sampled->q_world = q_world_segment;
@@ -556,7 +554,9 @@ class SkeletonFilter {
   // about 20 operations. A failing sample starts the segment afresh after reacquire_frames_
   // failing ones in a row that follow each other as a motion can (a real step), or after as many
   // frames without any sample (an outage).
-  Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& z, S r,
+  // The failing samples are compared as global orientations (`sample_world`): a real motion's
+  // follow each other whatever the parent's estimate does meanwhile.
+  Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& z, const Quat<S>& sample_world, S r,
                   const SegmentReport& report) {
     if (!gate_on_) return kPass;
     const Quat<S> q = f.quaternion();
@@ -570,9 +570,10 @@ class SkeletonFilter {
     const bool outage = failing_run_[i] == 0 && report.stale_frames >= reacquire_frames_;
     const bool follows =
         failing_run_[i] > 0 &&
-        (nearest_sign(z, last_failing_[i]) - last_failing_[i]).squaredNorm() <= max_step2_;
+        (nearest_sign(sample_world, last_failing_[i]) - last_failing_[i]).squaredNorm() <=
+            max_step2_;
     failing_run_[i] = follows ? uint16_t(failing_run_[i] + 1) : uint16_t(1);
-    last_failing_[i] = z;
+    last_failing_[i] = sample_world;
     if (outage || failing_run_[i] > reacquire_frames_) {
       failing_run_[i] = 0;
       return kReacquire;
