@@ -17,7 +17,7 @@
 //     the board's name arrives and Start is acked kOk;
 //   - frames 0..frames-1 are all there and their segment statuses equal the host run's;
 //   - float images: every segment's orientation within kFloatToleranceDeg of the host float run;
-//   - fixed-point images: within kFixedVsHostFixedMaxDeg of the host Fixed32 run, and within
+//   - fixed-point images: identical (to the Q14 bit) to the host Fixed32 run, and within
 //     kFixedVsDoubleRmsDeg RMS of the host double run.
 // Exit status: 0 all checks pass, 1 a check failed, 2 bad usage or unreadable input.
 #include <cmath>
@@ -47,13 +47,6 @@ using simrun::run_qemu;
 // filter. The Q14 output quantises each side to 0.007 deg (suit_link.hpp). 0.01 deg is above both
 // and a hundred times below the filter's own error (about a degree).
 constexpr double kFloatToleranceDeg = 0.01;
-// Fixed point on the M3 against the same Fixed32 loop on the host: identical (every Q14 value)
-// with the outlier gate off or with its re-acquisition off, but with the boards' worn-suit
-// settings the fresh starts of the gate's re-acquisition come out differently on the two (up to
-// 0.70 deg on rows 1000..1299 of the recording; found in session 6, cause not found yet: every
-// operation on that path is integer). Until it is found, the bound is that maximum with a margin,
-// and the mismatches are printed.
-constexpr double kFixedVsHostFixedMaxDeg = 1.0;
 // Fixed point against double: the estimator's own bound for Fixed32 on a real clip
 // (SkeletonFilter.FixedPointMatchesDoubleOnARealClip, 0.5 deg RMS; docs/results.md). It holds on
 // this recording with the joint constraints at weight 0 (measured: 0.15 deg RMS, 1.0 deg max
@@ -240,8 +233,8 @@ int run(const Args& a) {
   } else {
     const auto host_fixed = run_host_loop<Fixed32>(stream.bytes, a.frames, before_start);
     const Comparison f = compare(poses, host_fixed, a.frames);
-    std::printf("  vs host Fixed32: %d Q14 values differ, max %.5f deg (tolerance: max %.2f deg)\n",
-                f.bit_mismatches, f.max_deg, kFixedVsHostFixedMaxDeg);
+    std::printf("  vs host Fixed32: %d Q14 values differ, max %.5f deg (tolerance: identical)\n",
+                f.bit_mismatches, f.max_deg);
     const auto host_double = run_host_loop<double>(stream.bytes, a.frames, before_start);
     const Comparison d = compare(poses, host_double, a.frames);
     std::printf(
@@ -251,7 +244,7 @@ int run(const Args& a) {
     std::printf("  per segment RMS vs double (deg):");
     for (int i = 0; i < poses[0]->segment_count; ++i) std::printf(" %.2f", d.segment_rms_deg[i]);
     std::printf("\n");
-    ok = ok && f.max_deg <= kFixedVsHostFixedMaxDeg && d.rms_deg <= kFixedVsDoubleRmsDeg &&
+    ok = ok && f.bit_mismatches == 0 && d.rms_deg <= kFixedVsDoubleRmsDeg &&
          d.status_mismatches == 0;
   }
   std::printf("%s\n", ok ? "PASS" : "FAIL");
