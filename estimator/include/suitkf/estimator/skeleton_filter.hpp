@@ -77,9 +77,10 @@ struct FilterSettings {
   float outlier_gate = 0.0f;
   // Re-acquisition after a real fast motion: a sample that fails the gate after this many failing
   // samples in a row, each within one step's largest rotation (kMaxRotationPerStepRad) of the
-  // one before, is a fresh start; so is the first failing sample after this many frames without
-  // any (a long outage). The gate costs at most this many frames of a genuine step, and a burst
-  // of unrelated outliers (a sensor's garbage) is never taken for one: it is predicted through.
+  // one before as the sensor's global orientation, is a fresh start; so is the first failing sample
+  // after this many frames without any (a long outage). The gate costs at most this many frames of
+  // a genuine step, and a burst of unrelated outliers (a sensor's garbage) is never taken for one:
+  // it is predicted through.
   uint16_t outlier_reacquire_frames = 4;
   // Speed-dependent process noise (0: off, the rate's process noise is constant). Otherwise each
   // segment's rate process noise is process_noise_rate (1 + (|Omega| / this)^2), Omega its
