@@ -1,6 +1,7 @@
 # Host-only code: may allocate and use the standard library freely.
 add_subdirectory(src/bvh)
 add_subdirectory(src/metrics)
+add_subdirectory(src/calibration)
 add_subdirectory(src/edit)
 add_subdirectory(src/io)
 add_subdirectory(src/bench)
