@@ -45,8 +45,8 @@ std::vector<Eigen::Quaterniond> with_noise(std::vector<Eigen::Quaterniond> q, do
   std::normal_distribution<double> g(0.0, noise_deg * kDeg);
   for (Eigen::Quaterniond& r : q) {
     const Eigen::Vector3d e(g(rng), g(rng), g(rng));
-    r = r * Eigen::Quaterniond(Eigen::AngleAxisd(e.norm(), e.norm() > 0 ? e.normalized()
-                                                                         : Eigen::Vector3d::UnitX()));
+    r = r * Eigen::Quaterniond(Eigen::AngleAxisd(
+                e.norm(), e.norm() > 0 ? e.normalized() : Eigen::Vector3d::UnitX()));
   }
   return q;
 }
@@ -56,7 +56,8 @@ std::vector<Eigen::Quaterniond> hinge_motion(const Eigen::Vector3d& n, double am
   std::vector<Eigen::Quaterniond> q;
   for (int f = 0; f < int(20 * kRateHz); ++f) {
     const double t = f / kRateHz;
-    const double a = (amplitude_deg / 6.0 + amplitude_deg / 2.0 * (1 - std::cos(2 * kPi * 0.9 * t)));
+    const double a =
+        (amplitude_deg / 6.0 + amplitude_deg / 2.0 * (1 - std::cos(2 * kPi * 0.9 * t)));
     q.emplace_back(Eigen::AngleAxisd(a * kDeg, n));
   }
   return q;
@@ -83,7 +84,8 @@ TEST(AxisFit, FindsAHingeAxisWithinOneDegreeAtTwoDegreesOfNoise) {
   const Eigen::Vector3d truth =
       Eigen::AngleAxisd(20 * kDeg, Eigen::Vector3d(0.3, 0.2, 1).normalized()) * table;
   for (uint32_t seed = 1; seed <= 5; ++seed) {
-    const AxisFit fit = fit_joint_axes(with_noise(hinge_motion(truth, 60), 2.0, seed), hinge(table));
+    const AxisFit fit =
+        fit_joint_axes(with_noise(hinge_motion(truth, 60), 2.0, seed), hinge(table));
     ASSERT_EQ(fit.outcome, AxisFitOutcome::kFitted) << fit.reason;
     const double error = angle_deg(axis_of(fit.joint, 0), truth);
     EXPECT_LT(error, 1.0) << "seed " << seed;
@@ -129,8 +131,7 @@ TEST(AxisFit, RefusesTooFewFramesAndBallJoints) {
   std::vector<Eigen::Quaterniond> motion = hinge_motion(n, 60);
   motion.resize(kMinFitFrames - 1);
   EXPECT_EQ(fit_joint_axes(motion, hinge(n)).outcome, AxisFitOutcome::kTooFewFrames);
-  EXPECT_EQ(fit_joint_axes(hinge_motion(n, 60), JointSpec{}).outcome,
-            AxisFitOutcome::kNotFitted);
+  EXPECT_EQ(fit_joint_axes(hinge_motion(n, 60), JointSpec{}).outcome, AxisFitOutcome::kNotFitted);
 }
 
 TEST(AxisFit, AnAxisThatChangesDuringTheMotionIsUncertain) {

@@ -144,6 +144,48 @@ TEST(EditCli, OnAnotherSubjectTheConstraintsOnTheOutputBeatNoneAndTheFedBackOnes
   EXPECT_EQ(run_cli("edit " + in + " -o x.bvh --constraint-stage sideways").exit_code, 2);
 }
 
+// The two figures of `--report` for the hinges: {input, filtered} of the line starting `name`.
+std::pair<double, double> reported_pair(const std::string& output, const std::string& name) {
+  std::istringstream lines(output);
+  std::string line;
+  std::pair<double, double> out{-1, -1};
+  while (std::getline(lines, line)) {
+    if (line.rfind(name, 0) != 0) continue;
+    std::istringstream numbers(line.substr(line.rfind(')', line.find("   (")) + 1));
+    numbers >> out.first >> out.second;
+  }
+  return out;
+}
+
+TEST(EditCli, FittedAxesKeepTheFlexionAndRemoveMoreOffAxisRotationThanTheTable) {
+  const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/08_02.bvh";
+  const std::string joints = temp_path("fitted.joints");
+  const std::string base =
+      "edit " + in + " -o " + temp_path("fit.bvh") + " --noise-deg 2 --seed 3 --report";
+  const CliRun fit = run_cli(base + " --write-joints " + joints),
+               table = run_cli(base + " --fit-axes off"),
+               none = run_cli(base + " --constraints off");
+  ASSERT_EQ(fit.exit_code, 0) << fit.output;
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_NE(fit.output.find("LeftLeg             1 fitted"), std::string::npos) << fit.output;
+  const auto angle_fit = reported_pair(fit.output, "hinge angle error");
+  const auto angle_none = reported_pair(none.output, "hinge angle error");
+  const auto off_fit = reported_pair(fit.output, "hinge off-axis rotation");
+  const auto off_table = reported_pair(table.output, "hinge off-axis rotation");
+  ASSERT_GT(angle_fit.second, 0) << fit.output;
+  EXPECT_LE(angle_fit.second, angle_none.second * 1.005);
+  EXPECT_LT(off_fit.second, off_table.second);
+  EXPECT_LT(off_fit.second, 0.25 * off_fit.first) << "the input's off-axis rotation";
+
+  // The joint file written is the one used: fed back, it reproduces the output.
+  const CliRun replay = run_cli("edit " + in + " -o " + temp_path("replay.bvh") +
+                                " --noise-deg 2 --seed 3 --report --constraints " + joints);
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NEAR(reported_pair(replay.output, "hinge angle error").second, angle_fit.second, 0.02);
+  EXPECT_EQ(run_cli("edit " + in + " -o x.bvh --fit-axes maybe").exit_code, 2);
+}
+
 TEST(EditCli, SensorNoiseTuningSmoothesTheNoisyInputToo) {
   const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
   const CliRun r = run_cli("edit " + in + " -o " + temp_path("sensor_noise.bvh") +

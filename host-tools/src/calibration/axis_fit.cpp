@@ -69,11 +69,16 @@ std::string format_deg(const char* what, double value, const char* limit, double
 
 const char* to_string(AxisFitOutcome outcome) {
   switch (outcome) {
-    case AxisFitOutcome::kFitted: return "fitted";
-    case AxisFitOutcome::kNotFitted: return "not fitted (ball or rigid joint)";
-    case AxisFitOutcome::kTooFewFrames: return "too few frames";
-    case AxisFitOutcome::kNotExcited: return "axis not excited by the motion";
-    case AxisFitOutcome::kUncertain: return "axis uncertain";
+    case AxisFitOutcome::kFitted:
+      return "fitted";
+    case AxisFitOutcome::kNotFitted:
+      return "not fitted (ball or rigid joint)";
+    case AxisFitOutcome::kTooFewFrames:
+      return "too few frames";
+    case AxisFitOutcome::kNotExcited:
+      return "axis not excited by the motion";
+    case AxisFitOutcome::kUncertain:
+      return "axis uncertain";
   }
   return "?";
 }
@@ -107,8 +112,7 @@ AxisFit fit_joint_axes(const std::vector<Eigen::Quaterniond>& q_parent_joint,
   const double excitation2 = table.dof == 1 ? l[0] - l[1] : l[1] - l[2];
   fit.excitation_deg = std::sqrt(std::max(0.0, excitation2)) * kDeg;
   fit.off_model_deg = std::sqrt(std::max(0.0, table.dof == 1 ? l[1] + l[2] : l[2])) * kDeg;
-  fit.angle_to_table_deg =
-      std::acos(std::clamp(fit.direction.dot(table_dir), -1.0, 1.0)) * kDeg;
+  fit.angle_to_table_deg = std::acos(std::clamp(fit.direction.dot(table_dir), -1.0, 1.0)) * kDeg;
 
   Eigen::Vector3d leave_out[kJackknifeBlocks];
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -129,8 +133,8 @@ AxisFit fit_joint_axes(const std::vector<Eigen::Quaterniond>& q_parent_joint,
   }
   if (!(fit.uncertainty_deg <= settings.max_uncertainty_deg)) {
     fit.outcome = AxisFitOutcome::kUncertain;
-    fit.reason = format_deg("uncertainty", fit.uncertainty_deg, "at most",
-                            settings.max_uncertainty_deg);
+    fit.reason =
+        format_deg("uncertainty", fit.uncertainty_deg, "at most", settings.max_uncertainty_deg);
     return fit;
   }
   // The table's axes turned rigidly onto the fit: ranges keep their sense.

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/edit/clip_axis_fit.hpp"
 #include "suitkf/edit/clip_filter.hpp"
 #include "suitkf/edit/clip_noise.hpp"
 #include "suitkf/edit/clip_splice.hpp"
@@ -22,6 +23,7 @@
 #include "suitkf/log/log_export.hpp"
 #include "suitkf/log/log_reader.hpp"
 #include "suitkf/metrics/clip_rotations.hpp"
+#include "suitkf/metrics/joint_metrics.hpp"
 #include "suitkf/metrics/motion_metrics.hpp"
 
 namespace suitkf::cli {
@@ -45,7 +47,12 @@ constexpr const char* kEditUsage =
     "  --seed N            seed of --noise-deg (default 1)\n"
     "  --constraints default|off|FILE\n"
     "                      joint constraints: the shipped defaults (CMU skeleton), none, or a\n"
-    "                      joint file (data/constraints/README.md; default: default)\n"
+    "                      joint file (data/constraints/README.md; default: default); a\n"
+    "                      file is taken as the subject's own, as --write-joints saves it\n"
+    "  --fit-axes on|off   fit the hinge and two-axis joints' axes to the input's own motion\n"
+    "                      (default: on with --constraints default; a joint file is used as\n"
+    "                      it is); --report lists each joint's fit\n"
+    "  --write-joints FILE write the joints the constraints used as a joint file\n"
     "  --constraint-stage output|filter\n"
     "                      where the constraints act: on the published motion, each joint's\n"
     "                      rows adapted to how far the clip's joint is from its table (default),\n"
@@ -97,8 +104,24 @@ bool load_joint_overrides(const std::string& path, const bvh::Clip& clip,
   return true;
 }
 
+// The hinges about the clean clip's own axes (fitted to it, the table's where its motion does
+// not determine them): the angle about the axis against the truth, and the rotation off it.
+void print_hinge_figures(const bvh::Clip& truth, const metrics::QuatSeq& q_truth,
+                         const metrics::QuatSeq& q_in, const metrics::QuatSeq& q_out,
+                         const edit::ClipUnits& units) {
+  const std::vector<JointSpec> reference = edit::fitted_joints(
+      edit::fit_clip_joint_axes(truth, edit::default_joint_specs(truth, units)));
+  const metrics::HingeFigures in = metrics::hinge_figures(q_in, q_truth, reference),
+                              out = metrics::hinge_figures(q_out, q_truth, reference),
+                              clean = metrics::hinge_figures(q_truth, q_truth, reference);
+  std::printf("%-34s %12.3f %12.3f\n", "hinge angle error (deg)", in.allowed_error_rms_deg,
+              out.allowed_error_rms_deg);
+  std::printf("%-34s %12.3f %12.3f   (clean clip %.3f)\n", "hinge off-axis rotation (deg)",
+              in.off_axis_rms_deg, out.off_axis_rms_deg, clean.off_axis_rms_deg);
+}
+
 void print_report(const bvh::Clip& truth, const bvh::Clip& input, const bvh::Clip& output,
-                  bool has_truth, double rate_hz) {
+                  bool has_truth, double rate_hz, const edit::ClipUnits& units) {
   const int joints = static_cast<int>(truth.joints.size());
   const auto q_truth = metrics::clip_local_rotations(truth),
              q_in = metrics::clip_local_rotations(input),
@@ -120,9 +143,27 @@ void print_report(const bvh::Clip& truth, const bvh::Clip& input, const bvh::Cli
   if (has_truth) {
     std::printf("%-34s %12.0f %12s\n", "clean clip jitter (deg/s^2)",
                 metrics::rms_angular_acceleration_deg_s2(q_truth, joints, rate_hz), "");
+    print_hinge_figures(truth, q_truth, q_in, q_out, units);
   }
   std::printf("%-34s %12s %12.3f\n", "RMS change from input (deg)", "",
               metrics::rms_angle_deg(q_in, q_out, joints));
+}
+
+// The joints the run uses (overrides, or the clip's defaults) as a joint file.
+bool write_joint_file_for(const bvh::Clip& clip, const edit::ClipFilterOptions& options,
+                          const std::string& path) {
+  const std::vector<JointSpec> joints = options.joint_overrides.empty()
+                                            ? edit::default_joint_specs(clip, options.units)
+                                            : options.joint_overrides;
+  std::vector<std::string> names;
+  for (size_t j = 0; j < joints.size(); ++j) names.push_back(clip.joints[j].name);
+  std::ofstream file(path, std::ios::binary);
+  file << io::write_joint_file(names, joints.data());
+  if (!file) {
+    std::fprintf(stderr, "suitkf edit: %s: cannot write the joint file\n", path.c_str());
+    return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -185,7 +226,8 @@ int run_edit(int argc, char** argv) {
   std::string error;
   const bool show_progress = !args.take_flag("--quiet") && isatty(STDERR_FILENO);
   std::optional<std::string> out_path, uncertainty, position_uncertainty, process_noise, noise_deg,
-      sensor_noise, seed, constraints, stage, weight, contact, smoother, transition, at, length;
+      sensor_noise, seed, constraints, fit_axes, write_joints, stage, weight, contact, smoother,
+      transition, at, length;
   if (!args.take_value("-o", &out_path, &error) ||
       !args.take_value("--uncertainty", &uncertainty, &error) ||
       !args.take_value("--position-uncertainty", &position_uncertainty, &error) ||
@@ -194,6 +236,8 @@ int run_edit(int argc, char** argv) {
       !args.take_value("--noise-deg", &noise_deg, &error) ||
       !args.take_value("--seed", &seed, &error) ||
       !args.take_value("--constraints", &constraints, &error) ||
+      !args.take_value("--fit-axes", &fit_axes, &error) ||
+      !args.take_value("--write-joints", &write_joints, &error) ||
       !args.take_value("--constraint-stage", &stage, &error) ||
       !args.take_value("--weight", &weight, &error) ||
       !args.take_value("--contact", &contact, &error) ||
@@ -273,6 +317,10 @@ int run_edit(int argc, char** argv) {
     if (!load_joint_overrides(*constraints, truth, options.units, &options.joint_overrides))
       return 2;
   }
+  if (fit_axes && *fit_axes != "on" && *fit_axes != "off")
+    return usage_error("--fit-axes takes on or off");
+  const bool fit =
+      options.constraints && options.joint_overrides.empty() && !(fit_axes && *fit_axes == "off");
   if (!stage || *stage == "output") {
     // On the output, adapted to the clip's own joints: a subject whose knees hinge off the
     // table's is not dragged onto it (docs/design.md, "Where they act"). Every joint of a clip is
@@ -305,6 +353,18 @@ int run_edit(int argc, char** argv) {
 
   bvh::Clip input = truth;
   if (sigma_deg > 0) edit::add_sensor_noise(&input, sigma_deg, uint64_t(seed_value));
+  std::vector<calibration::AxisFit> fits;
+  if (fit) {
+    // From the motion being filtered (noise and all), never from a clean truth.
+    fits = edit::fit_clip_joint_axes(input, edit::default_joint_specs(input, options.units));
+    options.joint_overrides = edit::fitted_joints(fits);
+  }
+  // Fitted axes, or a joint file (the subject's own model, as --write-joints saves it): the
+  // three-sigma gate of a model that is right.
+  if (!options.joint_overrides.empty() &&
+      options.settings.constraint_stage == ConstraintStage::kOnOutput)
+    options.constraint_settings.gate = edit::kFittedModelGate;
+  if (write_joints && !write_joint_file_for(input, options, *write_joints)) return 1;
   bvh::Clip output = input;
   // Big enough to be worth a progress bar: over ~2 s of work.
   const bool long_file = output.frame_count * output.joints.size() > 200000;
@@ -317,7 +377,12 @@ int run_edit(int argc, char** argv) {
     std::fprintf(stderr, "suitkf edit: %s\n", error.c_str());
     return 1;
   }
-  if (report) print_report(truth, input, output, sigma_deg > 0, options.settings.rate_hz);
+  if (report) {
+    if (fit)
+      std::printf("joint axes fitted to the input's motion:\n%s\n",
+                  edit::describe_axis_fits(input, fits).c_str());
+    print_report(truth, input, output, sigma_deg > 0, options.settings.rate_hz, options.units);
+  }
   return 0;
 }
 

@@ -52,6 +52,14 @@ Status body_model_from_clip(const bvh::Clip& clip, const ClipUnits& units,
   return model->validate();
 }
 
+std::vector<JointSpec> default_joint_specs(const bvh::Clip& clip, const ClipUnits& units) {
+  auto model = std::make_unique<BodyModel<kMaxSegments>>();
+  std::vector<JointSpec> out;
+  if (body_model_from_clip(clip, units, model.get()) != Status::kOk) return out;
+  for (int j = 0; j < model->count; ++j) out.push_back(model->segments[j].joint);
+  return out;
+}
+
 std::vector<std::vector<Eigen::Quaterniond>> clip_global_rotations(const bvh::Clip& clip) {
   std::vector<std::vector<Eigen::Quaterniond>> out(clip.frame_count);
   for (int f = 0; f < clip.frame_count; ++f) out[f] = bvh::global_rotations(clip, f);

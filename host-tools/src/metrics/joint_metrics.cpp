@@ -47,6 +47,30 @@ ConstraintFigures constraint_figures(const QuatSeq& local, const std::vector<Joi
   return out;
 }
 
+HingeFigures hinge_figures(const QuatSeq& local, const QuatSeq& truth,
+                           const std::vector<JointSpec>& reference) {
+  HingeFigures out;
+  const int n = static_cast<int>(reference.size());
+  if (n == 0) return out;
+  const size_t frames = std::min(local.size(), truth.size()) / size_t(n);
+  double allowed = 0, off = 0;
+  size_t count = 0;
+  for (size_t f = 0; f < frames; ++f) {
+    for (int j = 0; j < n; ++j) {
+      if (reference[j].dof != 1) continue;
+      const HingeAngles h = hinge_angles(local[f * n + j], reference[j].axes[0]);
+      const HingeAngles t = hinge_angles(truth[f * n + j], reference[j].axes[0]);
+      allowed += (h.allowed_deg - t.allowed_deg) * (h.allowed_deg - t.allowed_deg);
+      off += h.forbidden_deg * h.forbidden_deg;
+      ++count;
+    }
+  }
+  if (count == 0) return out;
+  out.allowed_error_rms_deg = std::sqrt(allowed / double(count));
+  out.off_axis_rms_deg = std::sqrt(off / double(count));
+  return out;
+}
+
 double allowed_change_fraction(const QuatSeq& a, const QuatSeq& b,
                                const std::vector<JointSpec>& joints) {
   const int n = static_cast<int>(joints.size());

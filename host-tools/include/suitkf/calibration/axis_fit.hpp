@@ -57,11 +57,11 @@ struct AxisFit {
   JointSpec joint{};
   // Hinge: the axis n; two-axis: the plane normal n1 x n2 (parent frame at rest).
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
-  double uncertainty_deg = 0;      // jackknife standard error of `direction`
-  double excitation_deg = 0;       // RMS rotation about the weakest fitted axis beyond the rest
-  double off_model_deg = 0;        // RMS rotation the fitted model does not allow
-  double angle_to_table_deg = 0;   // between `direction` and the table's
-  std::string reason;              // why, when not kFitted
+  double uncertainty_deg = 0;     // jackknife standard error of `direction`
+  double excitation_deg = 0;      // RMS rotation about the weakest fitted axis beyond the rest
+  double off_model_deg = 0;       // RMS rotation the fitted model does not allow
+  double angle_to_table_deg = 0;  // between `direction` and the table's
+  std::string reason;             // why, when not kFitted
 };
 
 // Fits the axes of a joint of spec `table` to q_parent_joint (w x y z, any sign).

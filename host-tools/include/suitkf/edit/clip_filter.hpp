@@ -27,6 +27,10 @@ Status body_model_from_clip(const bvh::Clip& clip, const ClipUnits& units,
                             BodyModel<kMaxSegments>* model,
                             const std::vector<JointSpec>& joint_overrides = {});
 
+// The joint specs body_model_from_clip gives the clip without overrides (empty when it has more
+// joints than the estimator holds).
+std::vector<JointSpec> default_joint_specs(const bvh::Clip& clip, const ClipUnits& units);
+
 // The contact table and per-frame contact bits of a clip, from the motion itself.
 struct ClipContacts {
   std::vector<ContactPointSpec> points;

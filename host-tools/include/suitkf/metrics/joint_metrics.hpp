@@ -29,6 +29,16 @@ ConstraintFigures constraint_figures(const QuatSeq& local, const std::vector<Joi
 double allowed_change_fraction(const QuatSeq& a, const QuatSeq& b,
                                const std::vector<JointSpec>& joints);
 
+// A motion's hinge joints against the truth, about reference axes (the clip's own, fitted to the
+// clean motion): the error of the angle about the axis, and the rotation off it. RMS over the
+// hinge joints (dof 1 in `reference`) and frames.
+struct HingeFigures {
+  double allowed_error_rms_deg = 0;  // (w.n) - (w_truth.n)
+  double off_axis_rms_deg = 0;       // |w - (w.n) n|
+};
+HingeFigures hinge_figures(const QuatSeq& local, const QuatSeq& truth,
+                           const std::vector<JointSpec>& reference);
+
 // Largest angle (deg) between the local rotations of consecutive frames f-1 and f, over all
 // joints, for f in [first, last].
 double largest_step_deg(const QuatSeq& local, int joint_count, int first, int last);

@@ -1,0 +1,35 @@
+// The hinge and two-axis joints of a clip fitted to the clip's own motion
+// (calibration/axis_fit.hpp), so that a new subject's knees are not forced onto the axes of the
+// subject the tables were made from.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "suitkf/bvh/bvh.hpp"
+#include "suitkf/calibration/axis_fit.hpp"
+
+namespace suitkf::edit {
+
+// The constraints' consistency gate (ConstraintSettings::gate, in standard deviations) when the
+// axes are the clip's own: the usual three-sigma test of a model that is right. The boards' one
+// standard deviation (worn_suit_constraint_settings) guards a table fitted to nobody in
+// particular; a fitted model is dragged only by violations that its noise cannot explain.
+// Measured on a walk with its hinges turned 20 deg (tests/host-tools/clip_axis_fit_test.cpp,
+// docs/results.md): the off-axis rotation falls from 1.04 deg at gate 1 to 0.53 at gate 3.
+constexpr float kFittedModelGate = 3.0f;
+
+// One fit per joint of `clip` (table[j] is joint j's spec); joints that are not hinges or
+// two-axis joints come back kNotFitted with their table spec.
+std::vector<calibration::AxisFit> fit_clip_joint_axes(
+    const bvh::Clip& clip, const std::vector<JointSpec>& table,
+    const calibration::AxisFitSettings& settings = {});
+
+// The specs to run: the fitted one where the fit succeeded, the table's elsewhere.
+std::vector<JointSpec> fitted_joints(const std::vector<calibration::AxisFit>& fits);
+
+// A table of the fits, one line per hinge or two-axis joint, for a terminal.
+std::string describe_axis_fits(const bvh::Clip& clip,
+                               const std::vector<calibration::AxisFit>& fits);
+
+}  // namespace suitkf::edit

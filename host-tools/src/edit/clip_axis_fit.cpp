@@ -1,0 +1,54 @@
+#include "suitkf/edit/clip_axis_fit.hpp"
+
+#include <cstdio>
+
+#include "suitkf/bvh/bvh_pose.hpp"
+
+namespace suitkf::edit {
+
+std::vector<calibration::AxisFit> fit_clip_joint_axes(
+    const bvh::Clip& clip, const std::vector<JointSpec>& table,
+    const calibration::AxisFitSettings& settings) {
+  std::vector<calibration::AxisFit> fits;
+  std::vector<Eigen::Quaterniond> motion(clip.frame_count);
+  for (size_t j = 0; j < table.size() && j < clip.joints.size(); ++j) {
+    if (table[j].dof == 1 || table[j].dof == 2) {
+      for (int f = 0; f < clip.frame_count; ++f) motion[f] = bvh::local_rotation(clip, f, int(j));
+      fits.push_back(calibration::fit_joint_axes(motion, table[j], settings));
+    } else {
+      calibration::AxisFit none;
+      none.joint = table[j];
+      fits.push_back(none);
+    }
+  }
+  return fits;
+}
+
+std::vector<JointSpec> fitted_joints(const std::vector<calibration::AxisFit>& fits) {
+  std::vector<JointSpec> out;
+  for (const calibration::AxisFit& fit : fits) out.push_back(fit.joint);
+  return out;
+}
+
+std::string describe_axis_fits(const bvh::Clip& clip,
+                               const std::vector<calibration::AxisFit>& fits) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-16s %4s %-8s %10s %9s %10s %10s  %s\n", "joint", "dof",
+                "fit", "from table", "+- (deg)", "excitation", "off model", "reason");
+  out += line;
+  for (size_t j = 0; j < fits.size() && j < clip.joints.size(); ++j) {
+    const calibration::AxisFit& f = fits[j];
+    if (f.outcome == calibration::AxisFitOutcome::kNotFitted) continue;
+    const bool ok = f.outcome == calibration::AxisFitOutcome::kFitted;
+    std::snprintf(
+        line, sizeof(line), "%-16s %4d %-8s %10.1f %9.2f %10.1f %10.1f  %s\n",
+        clip.joints[j].name.c_str(), int(f.joint.dof), ok ? "fitted" : "table",
+        f.angle_to_table_deg, f.uncertainty_deg, f.excitation_deg, f.off_model_deg,
+        ok ? "" : (std::string(calibration::to_string(f.outcome)) + ": " + f.reason).c_str());
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace suitkf::edit
