@@ -10,6 +10,7 @@ suitkf_add_test(foot_contact_test SOURCES foot_contact_test.cpp LIBS suitkf::met
 suitkf_add_test(clip_axis_fit_test SOURCES clip_axis_fit_test.cpp LIBS suitkf::edit suitkf::metrics LABELS unit)
 suitkf_add_test(clip_splice_test SOURCES clip_splice_test.cpp LIBS suitkf::edit suitkf::metrics LABELS unit)
 suitkf_add_test(axis_fit_test SOURCES axis_fit_test.cpp LIBS suitkf::calibration LABELS unit)
+suitkf_add_test(sensor_hinge_fit_test SOURCES sensor_hinge_fit_test.cpp LIBS suitkf::calibration LABELS unit)
 suitkf_add_test(joint_file_test SOURCES joint_file_test.cpp LIBS suitkf::io LABELS unit)
 suitkf_add_test(log_test SOURCES log_test.cpp LIBS suitkf::log LABELS unit)
 suitkf_add_test(log_export_test SOURCES log_export_test.cpp LIBS suitkf::log LABELS unit)
