@@ -186,6 +186,31 @@ TEST(EditCli, FittedAxesKeepTheFlexionAndRemoveMoreOffAxisRotationThanTheTable) 
   EXPECT_EQ(run_cli("edit " + in + " -o x.bvh --fit-axes maybe").exit_code, 2);
 }
 
+// The real 16-IMU recording (data/suit): its knees are hinges whatever the unknown mountings,
+// its elbows are not (the forearm sensor turns with pronation), and the command says so.
+TEST(CalibrateCli, FitsTheRecordedKneesAndRefusesTheElbowsWithTheReason) {
+  const std::string rec = std::string(SUITKF_DATA_DIR) + "/suit/qmt_fullbody_16imu_100hz.csv";
+  const CliRun r = run_cli("calibrate " + rec);
+  EXPECT_EQ(r.exit_code, 1) << "a refused hinge fails the take: " << r.output;
+  EXPECT_NE(r.output.find("RightLowerLeg  RightUpperLeg  fitted"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("LeftLowerLeg   LeftUpperLeg   fitted"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("LeftForeArm    LeftUpperArm   refused"), std::string::npos) << r.output;
+  const size_t summary = r.output.find("(RMS): ");
+  ASSERT_NE(summary, std::string::npos) << r.output;
+  double uncalibrated = 0, calibrated = 0;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + summary, "(RMS): %lf deg uncalibrated, %lf",
+                        &uncalibrated, &calibrated),
+            2);
+  EXPECT_LT(calibrated, 0.5 * uncalibrated);
+
+  const CliRun few = run_cli("calibrate " + rec + " --functional-frames 0:30");
+  EXPECT_EQ(few.exit_code, 1);
+  EXPECT_NE(few.output.find("too few frames"), std::string::npos) << few.output;
+  EXPECT_EQ(run_cli("calibrate " + rec + " --functional-frames 5:2").exit_code, 2);
+  EXPECT_EQ(run_cli("calibrate " + rec + " --functional-frames 0:99999").exit_code, 2);
+  EXPECT_EQ(run_cli("calibrate /nonexistent.csv").exit_code, 2);
+}
+
 TEST(EditCli, SensorNoiseTuningSmoothesTheNoisyInputToo) {
   const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
   const CliRun r = run_cli("edit " + in + " -o " + temp_path("sensor_noise.bvh") +

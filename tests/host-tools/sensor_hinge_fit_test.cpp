@@ -39,14 +39,15 @@ TwoSensors knee(double flexion_amplitude_deg, double noise_deg, uint32_t seed) {
   std::normal_distribution<double> g(0.0, noise_deg * kDeg);
   auto noisy = [&](const Eigen::Quaterniond& q) {
     const Eigen::Vector3d e(g(rng), g(rng), g(rng));
-    return e.norm() > 0 ? Eigen::Quaterniond(q * Eigen::Quaterniond(Eigen::AngleAxisd(
-                                                     e.norm(), e.normalized())))
+    return e.norm() > 0 ? Eigen::Quaterniond(
+                              q * Eigen::Quaterniond(Eigen::AngleAxisd(e.norm(), e.normalized())))
                         : q;
   };
   for (int f = 0; f < int(30 * kRateHz); ++f) {
     const double t = f / kRateHz;
     // The thigh swings and turns; the knee flexes at another rate.
-    const Eigen::Quaterniond thigh = turn(90 * t, {0, 1, 0}) * turn(30 * std::sin(2 * kPi * 0.8 * t), {1, 0, 0}) *
+    const Eigen::Quaterniond thigh = turn(90 * t, {0, 1, 0}) *
+                                     turn(30 * std::sin(2 * kPi * 0.8 * t), {1, 0, 0}) *
                                      turn(10 * std::sin(2 * kPi * 0.3 * t), {0, 0, 1});
     const double flexion = flexion_amplitude_deg * 0.5 * (1 - std::cos(2 * kPi * 0.8 * t + 0.7));
     const Eigen::Quaterniond shank = thigh * turn(flexion, n);

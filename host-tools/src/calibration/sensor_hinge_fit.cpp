@@ -68,8 +68,8 @@ SensorHingeFit fit_hinge_between_sensors(const std::vector<Eigen::Quaterniond>& 
   for (Eigen::Matrix3d& m : block_sum) m.setZero();
   Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
   for (int t = 0; t < n; ++t) {
-    const Eigen::Matrix3d r = (q_parent[t].normalized().conjugate() * q_child[t].normalized())
-                                  .toRotationMatrix();
+    const Eigen::Matrix3d r =
+        (q_parent[t].normalized().conjugate() * q_child[t].normalized()).toRotationMatrix();
     const int b = static_cast<int>(int64_t(t) * kJackknifeBlocks / n);
     block_sum[b] += r;
     ++block_count[b];
@@ -79,8 +79,8 @@ SensorHingeFit fit_hinge_between_sensors(const std::vector<Eigen::Quaterniond>& 
   SensorHingeFit fit;
   fit.axis_in_parent_sensor = best.parent;
   fit.axis_in_child_sensor = best.child;
-  fit.excitation_deg = std::sqrt(std::max(0.0, -2.0 * std::log(std::clamp(best.r, 1e-12, 1.0)))) *
-                       kDeg;
+  fit.excitation_deg =
+      std::sqrt(std::max(0.0, -2.0 * std::log(std::clamp(best.r, 1e-12, 1.0)))) * kDeg;
   fit.violation_rms_deg = hinge_violation_rms_deg(q_parent, q_child, best.parent, best.child);
 
   std::array<AxisPair, kJackknifeBlocks> leave_out;
@@ -108,8 +108,8 @@ SensorHingeFit fit_hinge_between_sensors(const std::vector<Eigen::Quaterniond>& 
     return fit;
   }
   if (!(fit.uncertainty_deg <= settings.max_uncertainty_deg)) {
-    std::snprintf(text, sizeof(text), "uncertainty %.1f deg, at most %.1f deg",
-                  fit.uncertainty_deg, settings.max_uncertainty_deg);
+    std::snprintf(text, sizeof(text), "uncertainty %.1f deg, at most %.1f deg", fit.uncertainty_deg,
+                  settings.max_uncertainty_deg);
     fit.outcome = AxisFitOutcome::kUncertain;
     fit.reason = text;
     return fit;

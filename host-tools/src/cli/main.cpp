@@ -11,6 +11,8 @@ constexpr const char* kUsage =
     "commands:\n"
     "  edit IN.bvh -o OUT.bvh [--uncertainty U] [--process-noise Q] [--report]\n"
     "                          filter a BVH clip with the hierarchical Kalman filter\n"
+    "  calibrate REC.csv [--functional-frames A:B]\n"
+    "                          each hinge's axis in both sensors' frames from a recording\n"
     "  figures [--out DIR] [--json]\n"
     "                          the paper's figures 4-6 (SVG) and the constraint figures\n"
     "  bench estimator [--json] [--frames N]\n"
@@ -43,6 +45,7 @@ int main(int argc, char** argv) {
   }
   const char* command = argv[1];
   if (std::strcmp(command, "edit") == 0) return suitkf::cli::run_edit(argc - 2, argv + 2);
+  if (std::strcmp(command, "calibrate") == 0) return suitkf::cli::run_calibrate(argc - 2, argv + 2);
   if (std::strcmp(command, "bench") == 0) return suitkf::cli::run_bench(argc - 2, argv + 2);
   if (std::strcmp(command, "figures") == 0) return suitkf::cli::run_figures(argc - 2, argv + 2);
 #ifdef SUITKF_HAVE_LOGGER

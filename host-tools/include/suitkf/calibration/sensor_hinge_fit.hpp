@@ -34,9 +34,10 @@ struct SensorHingeFit {
 
 // q_world_parent_sensor[t], q_world_child_sensor[t]: the two sensors' orientations at the same
 // instants (w x y z, any sign).
-SensorHingeFit fit_hinge_between_sensors(const std::vector<Eigen::Quaterniond>& q_world_parent_sensor,
-                                         const std::vector<Eigen::Quaterniond>& q_world_child_sensor,
-                                         const AxisFitSettings& settings = {});
+SensorHingeFit fit_hinge_between_sensors(
+    const std::vector<Eigen::Quaterniond>& q_world_parent_sensor,
+    const std::vector<Eigen::Quaterniond>& q_world_child_sensor,
+    const AxisFitSettings& settings = {});
 
 // The RMS angle (deg) between R(t) j_child and j_parent over the frames.
 double hinge_violation_rms_deg(const std::vector<Eigen::Quaterniond>& q_world_parent_sensor,
