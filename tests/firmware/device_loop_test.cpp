@@ -298,6 +298,9 @@ TEST(DeviceLoop, RebootToBootloaderIsAckedBeforeTheBoardReboots) {
   EXPECT_EQ(board.reboots, 1);
 }
 
+// kCalibrationHoldS at the rig's 100 Hz.
+constexpr int kHoldFrames = 100;
+
 TEST(DeviceLoop, CalibrationInNPoseRecoversAKnownMountingRotation) {
   // Each sensor sits on its segment at a known, arbitrary mounting; the wearer holds the N-pose,
   // so each sensor reports q_world_sensor = q_world_segment_npose (x) conj(q_sensor_segment).
@@ -317,6 +320,9 @@ TEST(DeviceLoop, CalibrationInNPoseRecoversAKnownMountingRotation) {
   protocol::Command cal = command(protocol::CommandCode::kCalibrateMounting, 3);
   cal.pose = protocol::CalibrationPose::kNPose;
   rig.link.inject_command(cal);
+  // The Ack comes once the hold is averaged: not before.
+  rig.run(kHoldFrames - 1);
+  EXPECT_EQ(rig.link.of_type(MessageType::kAck).size(), 1u) << "only Start's";
   rig.run(10);
   const auto acks = rig.link.of_type(MessageType::kAck);
   ASSERT_EQ(acks.size(), 2u);
@@ -328,6 +334,78 @@ TEST(DeviceLoop, CalibrationInNPoseRecoversAKnownMountingRotation) {
         angle_between_rad(from_q14(rig.poses().back().pose.segments[s]), to_quat(kChainNPose[s])),
         2e-4)
         << s;
+  }
+}
+
+// Noisy sensors in the pose: the mounting is solved from each sensor's mean over the hold, so a
+// 2 deg sensor leaves about 2 / sqrt(100) deg per axis in it, not its 2 deg.
+TEST(DeviceLoop, CalibrationAveragesTheHoldSoTheNoiseDoesNotStayInTheMounting) {
+  const Quat<double> mount = axis_angle(1, 2, 3, 1.1);
+  uint32_t state = 12345;
+  auto uniform = [&state]() {  // xorshift32 in [-1, 1)
+    state ^= state << 13;
+    state ^= state >> 17;
+    state ^= state << 5;
+    return double(state) / 2147483648.0 - 1.0;
+  };
+  const double noise_rad = 2.0 * 3.14159265358979 / 180.0;
+  Rig rig([&](int, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s) {
+      // Uniform per axis, scaled to 2 deg standard deviation.
+      const Quat<double> e =
+          axis_angle(uniform(), uniform(), uniform(), noise_rad * std::sqrt(3.0));
+      out->push_back(
+          sample(s, multiply(multiply(to_quat(kChainNPose[s]), conjugate(mount)), e), t));
+    }
+  });
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(3);
+  protocol::Command cal = command(protocol::CommandCode::kCalibrateMounting, 3);
+  rig.link.inject_command(cal);
+  rig.run(kHoldFrames + 3);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 2u);
+  EXPECT_EQ(acks[1].ack.result, protocol::AckResult::kOk);
+  for (int s = 0; s < 3; ++s) {
+    const Quat<double> solved = to_quat(rig.loop.estimation().model().segments[s].q_sensor_segment);
+    EXPECT_LT(angle_between_rad(solved, mount), 3.0 * noise_rad / std::sqrt(kHoldFrames) * 1.8)
+        << s;
+  }
+}
+
+TEST(DeviceLoop, ACalibrationStoppedOrRepeatedDuringItsHoldFailsOrIsBusy) {
+  Rig rig(all_sensors(), /*run_without_host=*/false);
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(2);
+  rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 2));
+  rig.run(5);
+  rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 3));
+  rig.run(5);
+  rig.link.inject_command(command(protocol::CommandCode::kStop, 4));
+  rig.run(2);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 4u);
+  EXPECT_EQ(acks[1].ack.token, 3);
+  EXPECT_EQ(acks[1].ack.result, protocol::AckResult::kBusy) << "one hold at a time";
+  EXPECT_EQ(acks[2].ack.token, 4);
+  EXPECT_EQ(acks[3].ack.token, 2);
+  EXPECT_EQ(acks[3].ack.result, protocol::AckResult::kFailed) << "stopped during its hold";
+}
+
+TEST(DeviceLoop, ASilentSensorFailsTheCalibrationAndChangesNoMounting) {
+  Rig rig([](int, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 2; ++s) out->push_back(sample(s, axis_angle(1, 0, 0, 0.5), t));
+  });
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(2);
+  rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 2));
+  rig.run(kHoldFrames + 3);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 2u);
+  EXPECT_EQ(acks[1].ack.result, protocol::AckResult::kFailed);
+  for (int s = 0; s < 3; ++s) {
+    const float* q = rig.loop.estimation().model().segments[s].q_sensor_segment;
+    EXPECT_EQ(q[0], 1.0f) << s;
   }
 }
 

@@ -17,12 +17,14 @@ struct StreamState {
   bool streaming = false;  // sending pose frames
   bool restart = false;    // set by Start when estimation begins anew (frame numbering too)
   bool reboot = false;     // reboot to the bootloader once the Ack is out
+  // The command's Ack comes later, from the loop (a mounting calibration, after the hold).
+  bool ack_deferred = false;
 };
 
 template <class S, int N>
 protocol::AckResult handle_command(const protocol::Command& cmd, bool run_without_host,
-                                   const BoardControl* board, const LatestSamples& latest,
-                                   uint32_t frame, Estimation<S, N>* est, StreamState* state) {
+                                   const BoardControl* board, uint32_t hold_frames,
+                                   Estimation<S, N>* est, StreamState* state) {
   using protocol::AckResult;
   using protocol::CommandCode;
   switch (cmd.code) {
@@ -53,10 +55,11 @@ protocol::AckResult handle_command(const protocol::Command& cmd, bool run_withou
       return AckResult::kOk;
     }
     case CommandCode::kCalibrateMounting:
-      if (!state->running) return AckResult::kBusy;  // no current samples to calibrate from
-      return est->calibrate(cmd.pose == protocol::CalibrationPose::kTPose, latest, frame) > 0
-                 ? AckResult::kOk
-                 : AckResult::kFailed;
+      if (!state->running) return AckResult::kBusy;  // no samples to calibrate from
+      if (!est->begin_calibration(cmd.pose == protocol::CalibrationPose::kTPose, hold_frames))
+        return AckResult::kBusy;  // one already holding (or no reference for the pose)
+      state->ack_deferred = true;
+      return AckResult::kOk;
     case CommandCode::kRebootToBootloader:
       if (board == nullptr || !board->has_bootloader()) return AckResult::kUnsupported;
       state->reboot = true;

@@ -120,6 +120,13 @@ class DeviceLoop {
     src.collect(samples_, kSampleCapacity, &n, instant + collect_us_);
     const AlignmentCounts c =
         align_samples(samples_, n, instant, period_us_, est_.model(), frame_, &input_, &latest_);
+    if (est_.calibrating()) {
+      using Calibration = typename Estimation<S, N>::Calibration;
+      const Calibration progress = est_.add_calibration_frame(latest_, frame_);
+      if (progress == Calibration::kDone) send_ack(calibration_command_, protocol::AckResult::kOk);
+      if (progress == Calibration::kFailed)
+        send_ack(calibration_command_, protocol::AckResult::kFailed);
+    }
     diag_.add_dropped(c.dropped);
     diag_.add_stale(c.stale);
     const hal::TimeUs t0 = ports_.clock->now_us();
@@ -139,15 +146,25 @@ class DeviceLoop {
   void serve_boundary() {
     read_host();
     for (size_t i = 0; i < command_count_; ++i) {
-      const protocol::AckResult result = handle_command(
-          commands_[i], config_.run_without_host, ports_.board, latest_, frame_, &est_, &state_);
-      send_ack(commands_[i], result);
+      const protocol::AckResult result =
+          handle_command(commands_[i], config_.run_without_host, ports_.board,
+                         calibration_hold_frames(), &est_, &state_);
+      if (state_.ack_deferred) {
+        state_.ack_deferred = false;
+        calibration_command_ = commands_[i];
+      } else {
+        send_ack(commands_[i], result);
+      }
       if (state_.reboot && ports_.board != nullptr) {
         state_.reboot = false;
         ports_.board->reboot_to_bootloader();
       }
     }
     command_count_ = 0;
+    if (!state_.running && est_.calibrating()) {  // stopped during the hold
+      est_.cancel_calibration();
+      send_ack(calibration_command_, protocol::AckResult::kFailed);
+    }
     if (state_.restart) {  // Start after a stop (or at first): frame 0 is the next instant
       state_.restart = false;
       sequence_ = 0;
@@ -172,6 +189,10 @@ class DeviceLoop {
         }
       });
     }
+  }
+
+  uint32_t calibration_hold_frames() const {
+    return static_cast<uint32_t>(config_.rate_hz * kCalibrationHoldS + 0.5f);
   }
 
   void send_ack(const protocol::Command& cmd, protocol::AckResult result) {
@@ -227,6 +248,7 @@ class DeviceLoop {
   LatestSamples latest_;
   protocol::FrameDecoder decoder_;
   protocol::Command commands_[kMaxCommandsPerFrame];
+  protocol::Command calibration_command_;  // the calibration whose Ack waits for its hold
   size_t command_count_ = 0;
   protocol::PoseFrame pose_;
   uint8_t wire_[protocol::kMaxWireFrameSize] = {};

@@ -69,15 +69,42 @@ class Estimation {
     return Status::kOk;
   }
 
-  // Solves the mountings from the samples of the last frame and restarts the filter on them, so
-  // that it does not glide from the old mounting to the new one. Returns the number calibrated.
-  int calibrate(bool t_pose, const LatestSamples& latest, uint32_t frame) {
+  // The mounting calibration, over the wearer's hold of the pose: begin, then one add per
+  // estimated frame (before its step) until it says kDone or kFailed. Done solves the mountings
+  // from each sensor's mean and restarts the filter on them, so that it does not glide from the
+  // old mounting to the new one; failed (a sensed segment delivered too little of the hold)
+  // changes nothing.
+  enum class Calibration { kIdle, kHolding, kDone, kFailed };
+
+  bool begin_calibration(bool t_pose, uint32_t hold_frames) {
     const float(*reference)[4] = t_pose ? suit_->t_pose : suit_->n_pose;
-    if (reference == nullptr) return 0;
-    const int n = calibrate_mounting(reference, latest, frame, 1, &model_);
-    if (n > 0 && reset() != Status::kOk) return 0;
-    return n;
+    if (reference == nullptr || calibration_ == Calibration::kHolding || hold_frames == 0)
+      return false;
+    calibration_reference_ = reference;
+    calibration_left_ = hold_frames;
+    calibration_min_count_ =
+        static_cast<uint16_t>(static_cast<float>(hold_frames) * kCalibrationMinShare + 0.5f);
+    if (calibration_min_count_ == 0) calibration_min_count_ = 1;
+    average_.clear();
+    calibration_ = Calibration::kHolding;
+    return true;
   }
+
+  Calibration add_calibration_frame(const LatestSamples& latest, uint32_t frame) {
+    if (calibration_ != Calibration::kHolding) return calibration_;
+    average_.add(latest, frame, model_);
+    if (--calibration_left_ > 0) return calibration_;
+    calibration_ = Calibration::kIdle;
+    for (int i = 0; i < model_.count; ++i) {
+      if (model_.segments[i].has_sensor && average_.count[i] < calibration_min_count_)
+        return Calibration::kFailed;
+    }
+    average_.solve(calibration_reference_, calibration_min_count_, &model_);
+    return reset() == Status::kOk ? Calibration::kDone : Calibration::kFailed;
+  }
+
+  void cancel_calibration() { calibration_ = Calibration::kIdle; }
+  bool calibrating() const { return calibration_ == Calibration::kHolding; }
 
   int count() const { return model_.count; }
   const BodyModel<N>& model() const { return model_; }
@@ -102,6 +129,11 @@ class Estimation {
   bool use_constraints_ = true;
   float uncertainty_[N] = {};
   float weight_[N] = {};
+  PoseAverage<N> average_;
+  const float (*calibration_reference_)[4] = nullptr;
+  uint32_t calibration_left_ = 0;
+  uint16_t calibration_min_count_ = 0;
+  Calibration calibration_ = Calibration::kIdle;
 };
 
 }  // namespace suitkf::firmware

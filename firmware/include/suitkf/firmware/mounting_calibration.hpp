@@ -1,7 +1,10 @@
 // Sensor-to-segment calibration from a known pose: the wearer stands in it (N-pose: arms down;
 // T-pose: arms out), so every segment's orientation q_world_segment is the suit table's reference
-// for that pose; with the sensor's current q_world_sensor the mounting follows as
+// for that pose; with the sensor's q_world_sensor the mounting follows as
 //   q_sensor_segment = conj(q_world_sensor) (x) q_world_segment_reference.
+// q_world_sensor is each sensor's mean over the hold (PoseAverage): one sample carries the
+// sensor's noise whole into the mounting, where it stays as a constant error of every joint;
+// the mean of n samples carries 1/sqrt(n) of it (a 2 deg sensor held for 1 s at 60 Hz: 0.26 deg).
 // The sensors' world frame is taken to be the model's (Y up): an error in that assumption tilts
 // or turns the whole body as one, but cancels in every joint angle (parent and child sensors share
 // it). Runs once per command, in float: on the FPU-less M3 it is part of the configuration path.
@@ -41,5 +44,53 @@ int calibrate_mounting(const float (*reference)[4], const LatestSamples& latest,
   }
   return calibrated;
 }
+
+// How long the wearer's pose is averaged over, and the share of it a sensor must deliver.
+inline constexpr float kCalibrationHoldS = 1.0f;
+inline constexpr float kCalibrationMinShare = 0.5f;
+
+// The running sum of each sensed segment's q_world_sensor over the hold, each sample's sign
+// aligned with the first one's (q and -q are one orientation), for the chordal mean
+// normalise(sum q): the minimiser of the summed squared quaternion distances, accurate for a
+// wearer who holds still (F. L. Markley et al., "Averaging quaternions", J. Guidance, Control,
+// and Dynamics 30(4), 2007, eq. 12 for the close-together case).
+template <int N>
+struct PoseAverage {
+  float sum[N][4] = {};
+  uint16_t count[N] = {};
+
+  void clear() {
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k < 4; ++k) sum[i][k] = 0.0f;
+      count[i] = 0;
+    }
+  }
+
+  // Adds the samples that arrived in `frame`.
+  void add(const LatestSamples& latest, uint32_t frame, const BodyModel<N>& model) {
+    for (int i = 0; i < model.count; ++i) {
+      if (!model.segments[i].has_sensor || !latest.valid[i] || latest.frame[i] != frame) continue;
+      const float* q = latest.q_world_sensor[i];
+      float dot = 0.0f;
+      for (int k = 0; k < 4; ++k) dot += sum[i][k] * q[k];
+      const float sign = dot < 0.0f ? -1.0f : 1.0f;
+      for (int k = 0; k < 4; ++k) sum[i][k] += sign * q[k];
+      ++count[i];
+    }
+  }
+
+  // Sets the mounting of every sensed segment with at least min_count samples; returns how many
+  // it set, the others keep theirs.
+  int solve(const float (*reference)[4], uint16_t min_count, BodyModel<N>* model) const {
+    int calibrated = 0;
+    for (int i = 0; i < model->count; ++i) {
+      Segment& seg = model->segments[i];
+      if (!seg.has_sensor || count[i] < min_count) continue;
+      conj_multiply_normalised(sum[i], reference[i], seg.q_sensor_segment);
+      ++calibrated;
+    }
+    return calibrated;
+  }
+};
 
 }  // namespace suitkf::firmware
