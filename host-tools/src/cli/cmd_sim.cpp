@@ -51,6 +51,11 @@ constexpr const char* kSimUsage =
     "  --timeout-s S      give up on QEMU after S seconds (default 600)\n"
     "  --uncertainty U    SetUncertainty(all segments) on the device before Start\n"
     "  --weight W         SetConstraintWeight(all segments) on the device before Start\n"
+    "  --calibrate t-pose the wearer calibrates first: 2 s in the clip skeleton's T-pose with\n"
+    "                     CalibrateMounting(T-pose) sent after Start (the device averages 1 s\n"
+    "                     of it), then 1 s turning into the clip; the suit's segment frames\n"
+    "                     are the clip's own (no knowledge of its hinge axes); the figures\n"
+    "                     cover the clip only\n"
     "  --first-frame N    the first clip frame simulated (default 1: CMU frame 0 is a T-pose;\n"
     "                     SUIT.csv: the first row, default 0)\n"
     "  --frames N         SUIT.csv: the rows simulated (default: to the end)\n"
@@ -102,10 +107,11 @@ struct Parsed {
   std::vector<std::pair<std::string, std::string>> sensor_params;  // in order
 };
 
-const char* const kOptions[] = {
-    "--board",     "--protocol",    "--transport", "--sensor-model", "--seed",   "--report",
-    "--out",       "--log",         "--plot",      "--joints",       "--elf",    "--qemu",
-    "--timeout-s", "--uncertainty", "--weight",    "--first-frame",  "--frames", "--priority"};
+const char* const kOptions[] = {"--board",     "--protocol",    "--transport", "--sensor-model",
+                                "--seed",      "--report",      "--out",       "--log",
+                                "--plot",      "--joints",      "--elf",       "--qemu",
+                                "--timeout-s", "--uncertainty", "--weight",    "--first-frame",
+                                "--frames",    "--priority",    "--calibrate"};
 
 bool parse(int argc, char** argv, Parsed* p, std::string* error) {
   for (int i = 0; i < argc; ++i) {
@@ -200,6 +206,13 @@ int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* 
   if (p.options.count("--uncertainty")) {
     if (!to_number("--uncertainty", option(p, "--uncertainty"), 0, 1e6, &v, error)) return 2;
     o->uncertainty = static_cast<float>(v);
+  }
+  if (p.options.count("--calibrate")) {
+    if (option(p, "--calibrate") != "t-pose") {
+      *error = "option --calibrate: takes t-pose (the clips' rest pose)";
+      return 2;
+    }
+    o->calibrate = true;
   }
   if (p.options.count("--weight")) {
     if (!to_number("--weight", option(p, "--weight"), 0, 1e6, &v, error)) return 2;

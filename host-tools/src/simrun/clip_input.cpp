@@ -3,7 +3,7 @@
 namespace suitkf::simrun {
 
 bool load_clip_input(const std::string& path, double board_rate_hz, int first_frame, ClipInput* out,
-                     std::string* error) {
+                     std::string* error, bool align_hinges) {
   bvh::ParseResult r = bvh::read_file(path);
   if (!r.ok()) {
     *error = path + ":" + std::to_string(r.error.line) + ": " + r.error.message;
@@ -16,7 +16,7 @@ bool load_clip_input(const std::string& path, double board_rate_hz, int first_fr
         path + ": needs a frame time and at least " + std::to_string(first_frame + 3) + " frames";
     return false;
   }
-  if (!sim::retarget_to_suit23(in.clip, &in.map, error)) {
+  if (!sim::retarget_to_suit23(in.clip, &in.map, error, align_hinges)) {
     *error = path + ": " + *error;
     return false;
   }
@@ -30,6 +30,26 @@ bool load_clip_input(const std::string& path, double board_rate_hz, int first_fr
                             resampled_count(frames, in.clip_rate_hz, board_rate_hz));
   *out = std::move(in);
   return true;
+}
+
+int prepend_calibration_pose(ClipInput* input, double hold_s, double turn_s) {
+  if (input->truth_board.empty()) return 0;
+  const std::vector<Eigen::Quaterniond>& first = input->truth_board.front();
+  // At rest every clip joint is world-aligned, so each segment is at its frame change.
+  std::vector<Eigen::Quaterniond> rest = input->map.q_joint_segment;
+  rest.resize(first.size(), Eigen::Quaterniond::Identity());
+  const int hold = static_cast<int>(hold_s * input->board_rate_hz + 0.5);
+  const int turn = static_cast<int>(turn_s * input->board_rate_hz + 0.5);
+  OrientationSeq prefix(hold, rest);
+  for (int f = 1; f <= turn; ++f) {
+    const double u = double(f) / double(turn + 1);
+    const double smooth = u * u * (3.0 - 2.0 * u);
+    std::vector<Eigen::Quaterniond> frame(first.size());
+    for (size_t s = 0; s < first.size(); ++s) frame[s] = rest[s].slerp(smooth, first[s]);
+    prefix.push_back(frame);
+  }
+  input->truth_board.insert(input->truth_board.begin(), prefix.begin(), prefix.end());
+  return static_cast<int>(prefix.size());
 }
 
 }  // namespace suitkf::simrun

@@ -1,5 +1,7 @@
 #include "suitkf/simrun/simulation.hpp"
 
+#include <algorithm>
+
 #include "suitkf/firmware/end_of_input.hpp"
 #include "suitkf/simrun/device_motion.hpp"
 #include "suitkf/simrun/recording_input.hpp"
@@ -13,7 +15,8 @@ constexpr uint32_t kFirstSampleTimeUs = 1000000;  // the sensors' clock at frame
 
 // Settings first, then Start: the board takes the settings while idle, so they hold from the
 // first frame on whenever its UART delivers them (QEMU's pace depends on the host's load).
-bool send_commands(const SimOptions& o, SimLink* link, uint16_t* start_token, std::string* error) {
+bool send_commands(const SimOptions& o, SimLink* link, uint16_t* start_token,
+                   uint16_t* calibrate_token, std::string* error) {
   uint16_t token = 0;
   if (o.uncertainty >= 0) {
     protocol::Command c;
@@ -31,7 +34,16 @@ bool send_commands(const SimOptions& o, SimLink* link, uint16_t* start_token, st
   }
   protocol::Command start;
   start.code = protocol::CommandCode::kStart;
-  return link->send(start, start_token, error);
+  if (!link->send(start, start_token, error)) return false;
+  if (!o.calibrate) return true;
+  protocol::Command calibrate;
+  calibrate.code = protocol::CommandCode::kCalibrateMounting;
+  calibrate.pose = protocol::CalibrationPose::kTPose;
+  return link->send(calibrate, calibrate_token, error);
+}
+
+void drop_front(OrientationSeq* seq, int frames) {
+  seq->erase(seq->begin(), seq->begin() + std::min<size_t>(seq->size(), size_t(frames)));
 }
 
 // A suit recording's sensors without data send nothing (the clips drive every sensor).
@@ -69,12 +81,20 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
     return false;
   }
   out->board_rate_hz = board_rate_hz(*board);
-  const bool loaded =
-      is_suit_recording(o.input)
-          ? load_recording_input(o.input, out->board_rate_hz, o.first_frame, o.frames, &out->input,
-                                 error)
-          : load_clip_input(o.input, out->board_rate_hz, o.first_frame, &out->input, error);
+  const bool loaded = is_suit_recording(o.input)
+                          ? load_recording_input(o.input, out->board_rate_hz, o.first_frame,
+                                                 o.frames, &out->input, error)
+                          : load_clip_input(o.input, out->board_rate_hz, o.first_frame, &out->input,
+                                            error, !o.calibrate);
   if (!loaded) return false;
+  if (o.calibrate && out->input.recording) {
+    *error = "--calibrate needs a clip (a recording has no calibration pose marked)";
+    return false;
+  }
+  if (o.calibrate) {
+    out->calibration_frames =
+        prepend_calibration_pose(&out->input, kCalibrationPoseHoldS, kCalibrationTurnS);
+  }
   out->bad_input = false;
   const ClipInput& in = out->input;
   SuitReadings readings =
@@ -100,9 +120,9 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
   out->sensor_bytes = static_cast<long>(bytes.bytes.size());
 
   SimLink link;
-  uint16_t start_token = 0;
+  uint16_t start_token = 0, calibrate_token = 0;
   if (!link.open(o.log_path, describe_run(o), error) ||
-      !send_commands(o, &link, &start_token, error)) {
+      !send_commands(o, &link, &start_token, &calibrate_token, error)) {
     return false;
   }
   BoardRunOptions run = o.run;
@@ -122,6 +142,8 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
   for (const protocol::Ack& a : out->logged.acks) {
     if (a.token == start_token) {
       out->started = a.result == protocol::AckResult::kOk;
+    } else if (o.calibrate && a.token == calibrate_token) {
+      out->calibrated = a.result == protocol::AckResult::kOk;
     } else {
       out->commands_failed += a.result != protocol::AckResult::kOk;
     }
@@ -130,10 +152,17 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
     *error = o.board + ": the device did not acknowledge Start";
     return false;
   }
-  const DeviceMotion device = device_motion(out->logged.stream, out->board_frames, *o.model.suit);
+  if (o.calibrate && !out->calibrated) {
+    *error = o.board + ": the device did not acknowledge CalibrateMounting with ok";
+    return false;
+  }
+  DeviceMotion device = device_motion(out->logged.stream, out->board_frames, *o.model.suit);
   out->frames_received = device.received;
   out->frames_held = device.held;
-  const OrientationSeq raw = raw_motion(readings, *o.model.suit, silent);
+  OrientationSeq raw = raw_motion(readings, *o.model.suit, silent);
+  // The figures are the clip's: the calibration before it is left out.
+  drop_front(&device.world, out->calibration_frames);
+  drop_front(&raw, out->calibration_frames);
   if (in.recording) {
     out->out_clip = motion_to_suit_clip(device.world, *o.model.suit, out->board_rate_hz);
     out->raw_clip = motion_to_suit_clip(raw, *o.model.suit, out->board_rate_hz);

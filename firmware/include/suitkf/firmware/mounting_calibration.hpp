@@ -29,22 +29,6 @@ inline void conj_multiply_normalised(const float a[4], const float b[4], float o
   for (int k = 0; k < 4; ++k) out[k] = sign * r[k] / n;
 }
 
-// Sets the mounting of every sensed segment that has a sample from the last `max_age_frames`
-// frames (up to and including `frame`); returns how many it set. Segments without a current
-// sample keep their mounting.
-template <int N>
-int calibrate_mounting(const float (*reference)[4], const LatestSamples& latest, uint32_t frame,
-                       uint32_t max_age_frames, BodyModel<N>* model) {
-  int calibrated = 0;
-  for (int i = 0; i < model->count; ++i) {
-    Segment& seg = model->segments[i];
-    if (!seg.has_sensor || !latest.valid[i] || frame - latest.frame[i] > max_age_frames) continue;
-    conj_multiply_normalised(latest.q_world_sensor[i], reference[i], seg.q_sensor_segment);
-    ++calibrated;
-  }
-  return calibrated;
-}
-
 // How long the wearer's pose is averaged over, and the share of it a sensor must deliver.
 inline constexpr float kCalibrationHoldS = 1.0f;
 inline constexpr float kCalibrationMinShare = 0.5f;

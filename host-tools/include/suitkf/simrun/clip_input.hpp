@@ -30,7 +30,15 @@ struct ClipInput {
 };
 
 // False with *error ("FILE:LINE: ..." for a malformed file) when the clip cannot be used.
+// align_hinges: sim::retarget_to_suit23's (false: the suit's frames are the clip's joints', no
+// knowledge of the clip's hinge axes).
 bool load_clip_input(const std::string& path, double board_rate_hz, int first_frame, ClipInput* out,
-                     std::string* error);
+                     std::string* error, bool align_hinges = true);
+
+// The calibration the wearer does before the motion (suitkf sim --calibrate): `hold_s` standing
+// in the clip skeleton's rest pose (the CMU T-pose: every joint at rest), then `turn_s` moving
+// smoothly (per segment, slerp with a smoothstep) into the clip's first pose. Prepends those
+// frames to truth_board and returns how many.
+int prepend_calibration_pose(ClipInput* input, double hold_s, double turn_s);
 
 }  // namespace suitkf::simrun

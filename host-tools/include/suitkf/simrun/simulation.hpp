@@ -33,7 +33,17 @@ struct SimOptions {
   BoardRunOptions run;           // the image, QEMU, the work directory
   float uncertainty = -1;        // >= 0: SetUncertainty(all segments) after Start
   float constraint_weight = -1;  // >= 0: SetConstraintWeight(all segments) after Start
+  // The wearer's calibration first (a clip only): kCalibrationHoldS in the T-pose with
+  // CalibrateMounting(T-pose) sent after Start, then the turn into the clip; the suit's frames
+  // are the clip's joints' (no retarget knowledge of its hinges). The figures leave it out.
+  bool calibrate = false;
 };
+
+// The calibration's pose hold and the turn into the motion (s): the device averages the first
+// second of the hold after the command (firmware/mounting_calibration.hpp), the rest is margin
+// for a link that delivers the command late.
+constexpr double kCalibrationPoseHoldS = 2.0;
+constexpr double kCalibrationTurnS = 1.0;
 
 struct SimResult {
   ClipInput input;
@@ -50,6 +60,8 @@ struct SimResult {
   long model_dropouts = 0, model_spikes = 0, model_twists = 0;
   int frames_received = 0, frames_held = 0;  // of board_frames, in the log
   bool started = false;                      // Start was acked kOk
+  bool calibrated = false;                   // CalibrateMounting was acked kOk
+  int calibration_frames = 0;                // board frames of the calibration, before the clip
   int commands_failed = 0;                   // other commands not acked kOk
   bool bad_input = false;  // the failure was an option or the input file, not the run
 };
