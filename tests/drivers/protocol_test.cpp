@@ -264,6 +264,22 @@ TEST(SuitLink, EncoderRejectsOutOfRangeFieldsAndSmallBuffers) {
   EXPECT_EQ(encode_message(c, span).status, Status::kBadField);
   c.command.code = static_cast<CommandCode>(99);
   EXPECT_EQ(encode_message(c, span).status, Status::kBadField);
+  // A joint axis: one named joint, axis 0 or 1, a finite unit vector.
+  c.command = Command{};
+  c.command.code = CommandCode::kSetJointAxis;
+  c.command.segment = 3;
+  c.command.vector[0] = 1.0f;
+  EXPECT_EQ(encode_message(c, span).status, Status::kOk);
+  c.command.vector[0] = 1.01f;
+  EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "not unit";
+  c.command.vector[0] = 0.0f / 0.0f;
+  EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "not finite";
+  c.command.vector[0] = 1.0f;
+  c.command.axis = 2;
+  EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "a joint has two axes";
+  c.command.axis = 0;
+  c.command.segment = kAllSegments;
+  EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "one joint at a time";
 }
 
 // --- Streaming decoder: resynchronisation and errors ---------------------------------------------

@@ -72,19 +72,20 @@ struct Rig {
   DeviceLoop<double, kN> loop;
   LoopConfig config;
 
-  explicit Rig(FakeSensorSource::Script script, bool run_without_host = true)
+  explicit Rig(FakeSensorSource::Script script, bool run_without_host = true,
+               const SuitConfig& suit = kChainSuit, bool constraints = false)
       : source(&clock, kSensors, std::move(script)) {
     config.rate_hz = 100.0f;
     config.run_without_host = run_without_host;
     config.diagnostics_every_frames = 10;
-    config.use_constraints = false;  // a free chain: its poses are the inputs' own
+    config.use_constraints = constraints;  // off: a free chain, its poses are the inputs' own
     config.board.name = "test-board";
     config.board.board_id = 7;
     LoopPorts ports;
     ports.clock = &clock;
     ports.sensors = &source;
     ports.link = &link;
-    EXPECT_EQ(loop.configure(kChainSuit, config, ports), Status::kOk);
+    EXPECT_EQ(loop.configure(suit, config, ports), Status::kOk);
   }
   void run(int frames) {
     for (int i = 0; i < frames; ++i) loop.run_frame();
@@ -407,6 +408,56 @@ TEST(DeviceLoop, ASilentSensorFailsTheCalibrationAndChangesNoMounting) {
     const float* q = rig.loop.estimation().model().segments[s].q_sensor_segment;
     EXPECT_EQ(q[0], 1.0f) << s;
   }
+}
+
+// The chain with joints: a ball at the root, a hinge about x at a, two axes (z, x) at b.
+JointSpec chain_joint(int dof) {
+  JointSpec j;
+  j.dof = static_cast<uint8_t>(dof);
+  if (dof == 2) {
+    j.axes[0][0] = 0, j.axes[0][2] = 1;
+    j.axes[1][0] = 1, j.axes[1][1] = 0;
+  }
+  return j;
+}
+const JointSpec kChainJoints[] = {chain_joint(3), chain_joint(1), chain_joint(2), chain_joint(3)};
+const SuitConfig kJointedChainSuit = {
+    kChain, kChainJoints, 4, kChainIds, kChainNPose, kChainNPose, topology_hash(kChain, 4)};
+
+protocol::Command joint_axis(uint16_t token, int segment, int axis, float x, float y, float z) {
+  protocol::Command c = command(protocol::CommandCode::kSetJointAxis, token);
+  c.segment = static_cast<uint8_t>(segment);
+  c.axis = static_cast<uint8_t>(axis);
+  c.vector[0] = x, c.vector[1] = y, c.vector[2] = z;
+  return c;
+}
+
+TEST(DeviceLoop, AJointAxisSetMidStreamChangesTheModelAndCostsNoPoseFrame) {
+  Rig rig(all_sensors(), true, kJointedChainSuit, /*constraints=*/true);
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(5);
+  const float s = 0.6f, c = 0.8f;
+  rig.link.inject_command(joint_axis(2, 1, 0, 0, s, c));      // the hinge, turned
+  rig.link.inject_command(joint_axis(3, 2, 1, 1, 0, 0.01f));  // b's second axis, nearly unit
+  rig.link.inject_command(joint_axis(4, 1, 1, 1, 0, 0));      // a hinge has no second axis
+  rig.link.inject_command(joint_axis(5, 0, 0, 1, 0, 0));      // a ball joint has none to set
+  rig.link.inject_command(joint_axis(6, 2, 1, 0, 0, 1));      // parallel to b's first axis
+  rig.run(5);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 6u);
+  EXPECT_EQ(acks[1].ack.result, protocol::AckResult::kOk);
+  EXPECT_EQ(acks[2].ack.result, protocol::AckResult::kOk);
+  for (int i = 3; i < 6; ++i)
+    EXPECT_EQ(acks[i].ack.result, protocol::AckResult::kBadArgument) << acks[i].ack.token;
+  const JointSpec& hinge = rig.loop.estimation().model().segments[1].joint;
+  EXPECT_EQ(hinge.axes[0][1], s);
+  EXPECT_EQ(hinge.axes[0][2], c);
+  EXPECT_EQ(rig.loop.estimation().model().segments[2].joint.axes[1][2], 0.01f);
+  // Every frame after Start (served at the first boundary) is there, numbered on without a
+  // restart.
+  const auto poses = rig.poses();
+  ASSERT_EQ(poses.size(), 9u);
+  for (size_t k = 0; k < poses.size(); ++k) EXPECT_EQ(poses[k].pose.sequence, k);
 }
 
 TEST(DeviceLoop, CalibrationBeforeStartIsBusy) {

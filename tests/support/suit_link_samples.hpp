@@ -81,6 +81,15 @@ inline std::vector<protocol::Message> sample_messages() {
     m.command = c;
     all.push_back(m);
   }
+  Message axis;
+  axis.type = MessageType::kCommand;
+  axis.command.token = 6;
+  axis.command.code = CommandCode::kSetJointAxis;
+  axis.command.segment = 16;
+  axis.command.axis = 1;
+  axis.command.vector[0] = 0.6f;
+  axis.command.vector[2] = -0.8f;
+  all.push_back(axis);
   Message ack;
   ack.type = MessageType::kAck;
   ack.ack = {0xBEEF, CommandCode::kCalibrateMounting, AckResult::kFailed};

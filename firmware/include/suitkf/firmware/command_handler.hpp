@@ -60,6 +60,10 @@ protocol::AckResult handle_command(const protocol::Command& cmd, bool run_withou
         return AckResult::kBusy;  // one already holding (or no reference for the pose)
       state->ack_deferred = true;
       return AckResult::kOk;
+    case CommandCode::kSetJointAxis:
+      return est->set_joint_axis(cmd.segment, cmd.axis, cmd.vector) == Status::kOk
+                 ? AckResult::kOk
+                 : AckResult::kBadArgument;
     case CommandCode::kRebootToBootloader:
       if (board == nullptr || !board->has_bootloader()) return AckResult::kUnsupported;
       state->reboot = true;

@@ -13,6 +13,9 @@
 
 namespace suitkf::firmware {
 
+// Two allowed axes closer than this sine (~6 deg) have no well-defined forbidden direction.
+inline constexpr float kMinTwoAxisSine = 0.1f;
+
 template <class S, int N>
 class Estimation {
  public:
@@ -66,6 +69,27 @@ class Estimation {
     if (segment < 0 || segment >= model_.count || !(value >= 0.0f)) return Status::kBadArgument;
     weight_[segment] = value;
     if (use_constraints_) apply_weight(segment);
+    return Status::kOk;
+  }
+
+  // A joint's allowed axis `axis` from the functional calibration (unit, parent frame at rest):
+  // the model's spec and the constraint table's axes change between two frames, the filter keeps
+  // its state (no pose frame is lost). kBadArgument for a joint without that axis (a ball joint,
+  // the second axis of a hinge), a vector off unit, or two-axis axes within ~6 deg of each other.
+  Status set_joint_axis(int segment, int axis, const float (&vector)[3]) {
+    if (segment < 0 || segment >= model_.count) return Status::kBadArgument;
+    JointSpec joint = model_.segments[segment].joint;
+    if (axis < 0 || axis >= joint.dof || joint.dof > 2 || !suitkf::detail::is_unit(vector, 3))
+      return Status::kBadArgument;
+    for (int k = 0; k < 3; ++k) joint.axes[axis][k] = vector[k];
+    if (joint.dof == 2) {
+      float c[3];
+      suitkf::detail::cross(joint.axes[0], joint.axes[1], c);
+      if (c[0] * c[0] + c[1] * c[1] + c[2] * c[2] < kMinTwoAxisSine * kMinTwoAxisSine)
+        return Status::kBadArgument;
+    }
+    model_.segments[segment].joint = joint;
+    if (use_constraints_) constraints_.axes[segment] = joint_axes<S>(joint);
     return Status::kOk;
   }
 

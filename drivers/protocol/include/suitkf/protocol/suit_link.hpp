@@ -181,6 +181,10 @@ enum class CommandCode : uint8_t {
   kSetConstraintWeight = 4,  // segment, value: joint-constraint weight, unitless
   kCalibrateMounting = 5,    // pose: the subject stands in it now; solve sensor mountings
   kRebootToBootloader = 6,   // magic must be kBootloaderMagic
+  // segment, axis, vector: the joint's allowed axis `axis` (0 or 1) in its parent's frame at rest,
+  // a unit vector (the functional calibration's, suitkf sim --calibrate). Since firmware 0.3; an
+  // older device counts it as a receive error and sends no Ack.
+  kSetJointAxis = 7,
 };
 
 enum class CalibrationPose : uint8_t {
@@ -197,7 +201,12 @@ struct Command {
   float value = 0.0f;   // kSetUncertainty, kSetConstraintWeight: finite, >= 0 (IEEE-754 binary32)
   CalibrationPose pose = CalibrationPose::kNPose;  // kCalibrateMounting
   uint32_t magic = 0;                              // kRebootToBootloader
+  uint8_t axis = 0;                                // kSetJointAxis: 0 or 1
+  float vector[3] = {0, 0, 0};                     // kSetJointAxis: unit, IEEE-754 binary32
 };
+
+// A joint axis sent as a command is unit when its norm is within this of 1.
+inline constexpr float kAxisUnitTolerance = 1e-3f;
 
 constexpr size_t command_payload_size(CommandCode code) {
   switch (code) {
@@ -211,6 +220,8 @@ constexpr size_t command_payload_size(CommandCode code) {
       return kCommandFixedSize + 1;
     case CommandCode::kRebootToBootloader:
       return kCommandFixedSize + 4;
+    case CommandCode::kSetJointAxis:
+      return kCommandFixedSize + 1 + 1 + 3 * 4;
   }
   return 0;  // not a command code
 }
@@ -375,7 +386,7 @@ class Reader {
 
 namespace link_detail {
 
-constexpr bool valid_command_code(uint8_t c) { return c >= 1 && c <= 6; }
+constexpr bool valid_command_code(uint8_t c) { return c >= 1 && c <= 7; }
 constexpr bool valid_ack_result(uint8_t r) { return r <= 4; }
 constexpr bool valid_segment_index(uint8_t s) { return s < kMaxSegments || s == kAllSegments; }
 
@@ -487,6 +498,17 @@ inline Status check_command_fields(const Command& m) {
       return static_cast<uint8_t>(m.pose) <= 1 ? Status::kOk : Status::kBadField;
     case CommandCode::kRebootToBootloader:
       return m.magic == kBootloaderMagic ? Status::kOk : Status::kBadField;
+    case CommandCode::kSetJointAxis: {
+      if (m.segment >= kMaxSegments || m.axis > 1) return Status::kBadField;  // one joint, named
+      float norm2 = 0.0f;
+      for (const float v : m.vector) {
+        if (!wire::bits_finite(wire::float_bits(v))) return Status::kBadField;
+        norm2 += v * v;
+      }
+      const float tolerance = 2.0f * kAxisUnitTolerance;  // |n^2 - 1| ~ 2 |n - 1|
+      return norm2 >= 1.0f - tolerance && norm2 <= 1.0f + tolerance ? Status::kOk
+                                                                    : Status::kBadField;
+    }
   }
   return Status::kBadField;
 }
@@ -508,6 +530,11 @@ inline Status write_payload(const Command& m, wire::Writer& w) {
       break;
     case CommandCode::kRebootToBootloader:
       w.u32(m.magic);
+      break;
+    case CommandCode::kSetJointAxis:
+      w.u8(m.segment);
+      w.u8(m.axis);
+      for (const float v : m.vector) w.f32(v);
       break;
     case CommandCode::kStart:
     case CommandCode::kStop:
@@ -536,6 +563,11 @@ inline Status read_payload(wire::Reader& r, Command& m) {
       break;
     case CommandCode::kRebootToBootloader:
       m.magic = r.u32();
+      break;
+    case CommandCode::kSetJointAxis:
+      m.segment = r.u8();
+      m.axis = r.u8();
+      for (float& v : m.vector) v = wire::bits_float(r.u32());
       break;
     case CommandCode::kStart:
     case CommandCode::kStop:
@@ -837,7 +869,10 @@ inline bool operator==(const Diagnostics& a, const Diagnostics& b) {
 inline bool operator==(const Command& a, const Command& b) {
   return a.token == b.token && a.code == b.code && a.segment == b.segment &&
          wire::float_bits(a.value) == wire::float_bits(b.value) && a.pose == b.pose &&
-         a.magic == b.magic;
+         a.magic == b.magic && a.axis == b.axis &&
+         wire::float_bits(a.vector[0]) == wire::float_bits(b.vector[0]) &&
+         wire::float_bits(a.vector[1]) == wire::float_bits(b.vector[1]) &&
+         wire::float_bits(a.vector[2]) == wire::float_bits(b.vector[2]);
 }
 inline bool operator==(const Ack& a, const Ack& b) {
   return a.token == b.token && a.code == b.code && a.result == b.result;
