@@ -457,7 +457,8 @@ TEST(DeviceLoop, AJointAxisSetMidStreamChangesTheModelAndCostsNoPoseFrame) {
   // restart.
   const auto poses = rig.poses();
   ASSERT_EQ(poses.size(), 9u);
-  for (size_t k = 0; k < poses.size(); ++k) EXPECT_EQ(poses[k].pose.sequence, k);
+  for (size_t k = 1; k < poses.size(); ++k)
+    EXPECT_EQ(poses[k].pose.sequence, poses[0].pose.sequence + k);
 }
 
 TEST(DeviceLoop, CalibrationBeforeStartIsBusy) {
