@@ -461,6 +461,27 @@ TEST(DeviceLoop, AJointAxisSetMidStreamChangesTheModelAndCostsNoPoseFrame) {
     EXPECT_EQ(poses[k].pose.sequence, poses[0].pose.sequence + k);
 }
 
+// A calibration's axes come as a dozen commands at once: the loop reads no more than its buffer
+// takes, serves the rest at the next boundaries, and answers every one.
+TEST(DeviceLoop, ADozenCommandsAtOnceAreAllServedOverTheNextBoundaries) {
+  Rig rig(all_sensors());
+  constexpr int kCommands = 30;
+  for (int k = 0; k < kCommands; ++k) {
+    protocol::Command c = command(protocol::CommandCode::kSetUncertainty, uint16_t(100 + k));
+    c.segment = static_cast<uint8_t>(k % 3);
+    c.value = 0.001f * float(k + 1);
+    rig.link.inject_command(c);
+  }
+  rig.run(6);
+  const auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), size_t(kCommands));
+  for (int k = 0; k < kCommands; ++k) {
+    EXPECT_EQ(acks[k].ack.token, 100 + k) << "in order";
+    EXPECT_EQ(acks[k].ack.result, protocol::AckResult::kOk) << k;
+  }
+  EXPECT_EQ(rig.loop.estimation().uncertainty(2), 0.001f * kCommands);
+}
+
 TEST(DeviceLoop, CalibrationBeforeStartIsBusy) {
   Rig rig(all_sensors(), /*run_without_host=*/false);
   rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 3));

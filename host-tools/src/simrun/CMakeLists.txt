@@ -14,7 +14,7 @@ endif()
 add_library(suitkf_simrun STATIC
             suit_sensor_model.cpp resample.cpp clip_input.cpp suit_sensors.cpp
             sensor_protocol.cpp host_board.cpp board_runner.cpp link_log.cpp device_motion.cpp
-            sim_figures.cpp simulation.cpp sim_report.cpp sim_plots.cpp subprocess.cpp
+            sim_figures.cpp simulation.cpp functional_calibration.cpp sim_report.cpp sim_plots.cpp subprocess.cpp
             sensor_feed.cpp linux_board.cpp recording_input.cpp recording_figures.cpp
             device_bench.cpp)
 add_library(suitkf::simrun ALIAS suitkf_simrun)

@@ -142,6 +142,19 @@ std::string clip_json(const SimOptions& o, const SimResult& r) {
     << ",\n";
   j << "  \"foot_skate_m_s\": "
     << three(f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s) << ",\n";
+  if (o.calibrate) {
+    j << "  \"calibration\": {\"log\": " << quoted(r.calibration_log) << ", \"joints\": [";
+    for (size_t i = 0; i < r.functional_joints.size(); ++i) {
+      const FunctionalJoint& fj = r.functional_joints[i];
+      j << (i ? ",\n      " : "\n      ")
+        << "{\"segment\": " << quoted(o.model.suit->segments[fj.segment].name)
+        << ", \"dof\": " << int(fj.truth.dof)
+        << ", \"fit\": " << quoted(calibration::to_string(fj.fitted.outcome))
+        << ", \"axis_error_deg\": " << num(fj.axis_error_deg)
+        << ", \"uncertainty_deg\": " << num(fj.fitted.uncertainty_deg) << "}";
+    }
+    j << "\n    ]},\n";
+  }
   json_tail(o, r, j);
   return j.str();
 }
@@ -184,6 +197,25 @@ std::string recording_table(const SimOptions& o, const SimResult& r) {
   return t.str();
 }
 
+// The functional calibration's joints: the axis found against the clip's, per joint.
+std::string calibration_table(const SimOptions& o, const SimResult& r) {
+  std::ostringstream t;
+  char line[200];
+  t << "\nfunctional calibration (" << r.calibration_log << "): axes sent as SetJointAxis\n";
+  std::snprintf(line, sizeof line, "%-16s %4s %-9s %16s %10s\n", "joint", "dof", "fit",
+                "axis error (deg)", "+- (deg)");
+  t << line;
+  for (const FunctionalJoint& fj : r.functional_joints) {
+    const bool ok = fj.fitted.outcome == calibration::AxisFitOutcome::kFitted;
+    std::snprintf(line, sizeof line, "%-16s %4d %-9s %16s %10.2f\n",
+                  o.model.suit->segments[fj.segment].name, int(fj.truth.dof),
+                  ok ? "fitted" : "refused", ok ? cell(fj.axis_error_deg, "%.2f").c_str() : "-",
+                  fj.fitted.uncertainty_deg);
+    t << line;
+  }
+  return t.str();
+}
+
 std::string clip_table(const SimOptions& o, const SimResult& r) {
   const SimFigures& f = r.figures;
   const double ms = f.rate_hz > 0 ? 1000.0 / f.rate_hz : 0;
@@ -220,6 +252,7 @@ std::string clip_table(const SimOptions& o, const SimResult& r) {
       f.filtered.range_violation_pct, "%.2f");
   row("foot skate (m/s)", f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s,
       "%.3f");
+  if (o.calibrate) t << calibration_table(o, r);
   return t.str();
 }
 

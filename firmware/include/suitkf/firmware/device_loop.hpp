@@ -40,9 +40,15 @@ struct LoopPorts {
   const SampleLossCounter* losses = nullptr;  // optional: the source's bus-level losses
 };
 
-inline constexpr size_t kMaxCommandsPerFrame = 8;  // more in one frame are answered kBusy
+inline constexpr size_t kMaxCommandsPerFrame = 16;
 inline constexpr size_t kHostReadChunk = 64;
 inline constexpr int kMaxHostReadsPerFrame = 16;  // bounds the boundary's time on a flooding host
+// The most commands one chunk can hold (the shortest, Start and Stop, on the wire). The loop reads
+// no further chunk than its command buffer can take whole: the rest waits on the link for the
+// next boundary (a host that sends a calibration's dozen commands at once loses none). A chunk's
+// commands beyond the buffer are still answered kBusy.
+inline constexpr size_t kMaxCommandsPerChunk =
+    kHostReadChunk / protocol::wire_frame_size(protocol::kCommandFixedSize);
 
 template <class S, int N>
 class DeviceLoop {
@@ -177,6 +183,7 @@ class DeviceLoop {
   void read_host() {
     uint8_t chunk[kHostReadChunk];
     for (int r = 0; r < kMaxHostReadsPerFrame; ++r) {
+      if (command_count_ + kMaxCommandsPerChunk > kMaxCommandsPerFrame) break;
       const hal::IoResult got = ports_.link->receive(chunk, sizeof chunk, 0);
       if (!got.ok() || got.bytes == 0) break;
       decoder_.push(protocol::ConstByteSpan(chunk, got.bytes), [this](const protocol::Message& m) {

@@ -12,6 +12,7 @@
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/simrun/board_runner.hpp"
 #include "suitkf/simrun/clip_input.hpp"
+#include "suitkf/simrun/functional_calibration.hpp"
 #include "suitkf/simrun/link_log.hpp"
 #include "suitkf/simrun/recording_figures.hpp"
 #include "suitkf/simrun/sim_figures.hpp"
@@ -33,9 +34,13 @@ struct SimOptions {
   BoardRunOptions run;           // the image, QEMU, the work directory
   float uncertainty = -1;        // >= 0: SetUncertainty(all segments) after Start
   float constraint_weight = -1;  // >= 0: SetConstraintWeight(all segments) after Start
-  // The wearer's calibration first (a clip only): kCalibrationHoldS in the T-pose with
-  // CalibrateMounting(T-pose) sent after Start, then the turn into the clip; the suit's frames
-  // are the clip's joints' (no retarget knowledge of its hinges). The figures leave it out.
+  // The wearer's calibration first (a clip only; the suit's frames are the clip's joints', no
+  // retarget knowledge of its hinges): a session of kCalibrationPoseHoldS in the T-pose with
+  // CalibrateMounting(T-pose) after Start and then the functional motion, from whose stream the
+  // host fits the joint axes (functional_calibration.hpp); then the clip's session with the axes
+  // sent as SetJointAxis before Start, the pose hold and calibration again (a suit put on anew
+  // keeps its joint axes, not its mountings), and the turn into the clip. The figures cover the
+  // clip only.
   bool calibrate = false;
 };
 
@@ -62,8 +67,12 @@ struct SimResult {
   bool started = false;                      // Start was acked kOk
   bool calibrated = false;                   // CalibrateMounting was acked kOk
   int calibration_frames = 0;                // board frames of the calibration, before the clip
-  int commands_failed = 0;                   // other commands not acked kOk
-  bool bad_input = false;  // the failure was an option or the input file, not the run
+  // --calibrate: the functional calibration's joints (true and fitted axes), sent to the device
+  // as SetJointAxis before the clip's session, and that session's log.
+  std::vector<FunctionalJoint> functional_joints;
+  std::string calibration_log;
+  int commands_failed = 0;  // other commands not acked kOk
+  bool bad_input = false;   // the failure was an option or the input file, not the run
 };
 
 // False with *error (and a partial *out) when a step fails; a bad option is reported before
