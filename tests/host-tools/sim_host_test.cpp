@@ -59,6 +59,33 @@ TEST(SimHost, FiltersARealClipThroughTheFirmwareLoopWithEveryFrameAccountedFor) 
   EXPECT_TRUE(std::isfinite(r.figures.truth.foot_skate_m_s));
 }
 
+// --calibrate on sensors mounted 20 deg off their segments, at the boards' defaults (constraints
+// on): the pose hold solves the mountings, the functional motion the clip's own hinge and
+// two-axis axes (none of the simulator's knowledge reaches the device), and the output beats
+// the raw sensors of a perfectly mounted suit.
+TEST(SimHost, CalibrationSolvesTheMountingsAndFindsTheClipsOwnJointAxes) {
+  SimOptions o = host_options(3, "sim_host_cal");
+  o.constraint_weight = -1;  // the boards' defaults
+  std::string error;
+  SimOptions perfect = o;
+  SimResult mounted_right;
+  ASSERT_TRUE(run_simulation(perfect, &mounted_right, &error)) << error;
+  ASSERT_TRUE(set_suit_sensor_param("mounting-deg", "20", &o.model, &error)) << error;
+  o.calibrate = true;
+  SimResult r;
+  ASSERT_TRUE(run_simulation(o, &r, &error)) << error;
+  EXPECT_TRUE(r.calibrated);
+  EXPECT_EQ(r.commands_failed, 0) << "every SetJointAxis acked";
+  ASSERT_GE(r.functional_joints.size(), 6u) << "knees, elbows, ankles";
+  for (const FunctionalJoint& j : r.functional_joints) {
+    ASSERT_EQ(j.fitted.outcome, calibration::AxisFitOutcome::kFitted) << j.segment;
+    EXPECT_LT(j.axis_error_deg, 3.0) << j.segment;
+  }
+  EXPECT_EQ(r.frames_received, r.board_frames);
+  EXPECT_GT(r.figures.raw_rms_deg, 15.0) << "the mountings are far off";
+  EXPECT_LT(r.figures.filtered_rms_deg, mounted_right.figures.raw_rms_deg);
+}
+
 TEST(SimHost, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
   SimResult a, b, c;
   std::string error;

@@ -25,6 +25,13 @@ target_link_libraries(sim_qemu_test PRIVATE suitkf::simrun GTest::gtest GTest::g
 target_compile_definitions(sim_qemu_test PRIVATE
   SUITKF_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   SUITKF_SIM_IMAGE="${CMAKE_BINARY_DIR}/mcu/board-mps2-an386/suitkf-mps2-an386.elf")
-add_test(NAME sim_qemu_mps2-an386_on_a_short_clip COMMAND sim_qemu_test)
+add_test(NAME sim_qemu_mps2-an386_on_a_short_clip COMMAND sim_qemu_test
+         --gtest_filter=SimQemu.TheImageInQemuLogsEveryFrameAndMatchesTheHostBuild)
 set_tests_properties(sim_qemu_mps2-an386_on_a_short_clip PROPERTIES LABELS "qemu"
                      FIXTURES_REQUIRED firmware_image_mps2-an386 TIMEOUT 120)
+# Two sessions (the functional calibration's 8 s, then the clip) through QEMU's UART: about a
+# minute.
+add_test(NAME sim_qemu_mps2-an386_calibration COMMAND sim_qemu_test
+         --gtest_filter=SimQemu.TheCalibrationInQemuMatchesTheHostBuild)
+set_tests_properties(sim_qemu_mps2-an386_calibration PROPERTIES LABELS "qemu"
+                     FIXTURES_REQUIRED firmware_image_mps2-an386 TIMEOUT 300)

@@ -41,5 +41,32 @@ TEST(SimQemu, TheImageInQemuLogsEveryFrameAndMatchesTheHostBuild) {
   ::rmdir(work);
 }
 
+// The calibration on the image: the averaged pose hold and SetJointAxis over the UART link give
+// what the host build gives (the commands reach the image within its pose hold).
+TEST(SimQemu, TheCalibrationInQemuMatchesTheHostBuild) {
+  char work[] = "/tmp/suitkf-simqc-XXXXXX";
+  ASSERT_NE(::mkdtemp(work), nullptr);
+  SimResult qemu, host;
+  std::string error;
+  SimOptions q = options("mps2-an386", work), h = options("host", work);
+  for (SimOptions* o : {&q, &h}) {
+    ASSERT_TRUE(set_suit_sensor_param("mounting-deg", "20", &o->model, &error)) << error;
+    o->calibrate = true;
+    o->run.timeout_s = 200;
+  }
+  ASSERT_TRUE(run_simulation(q, &qemu, &error)) << error;
+  ASSERT_TRUE(run_simulation(h, &host, &error)) << error;
+  EXPECT_TRUE(qemu.calibrated);
+  ASSERT_EQ(qemu.functional_joints.size(), host.functional_joints.size());
+  for (size_t k = 0; k < qemu.functional_joints.size(); ++k)
+    EXPECT_NEAR(qemu.functional_joints[k].axis_error_deg, host.functional_joints[k].axis_error_deg,
+                0.05);
+  EXPECT_LT(max_output_difference_deg(qemu, host), 0.01);
+  for (const char* f : {"/mps2-an386.skflog", "/host.skflog", "/mps2-an386.skflog.calibration",
+                        "/host.skflog.calibration", "/qemu-console.txt"})
+    ::unlink((std::string(work) + f).c_str());
+  ::rmdir(work);
+}
+
 }  // namespace
 }  // namespace suitkf::simrun

@@ -113,9 +113,10 @@ void fit_functional_axes(const OrientationSeq& device_world, const log::KnownTop
       relative.push_back(device_world[f][parent].conjugate() * device_world[f][fj.segment]);
     fj.fitted = calibration::fit_joint_axes(relative, topologies::kSuit23Joints[fj.segment]);
     if (fj.fitted.outcome != calibration::AxisFitOutcome::kFitted) continue;
-    const double c =
-        std::clamp(direction_of(fj.fitted.joint).dot(direction_of(fj.truth)), -1.0, 1.0);
-    fj.axis_error_deg = std::acos(c) / kDeg;
+    // A hinge's axis has a sense (its range's); a plane's normal has none.
+    double c = direction_of(fj.fitted.joint).dot(direction_of(fj.truth));
+    if (fj.truth.dof == 2) c = std::fabs(c);
+    fj.axis_error_deg = std::acos(std::clamp(c, -1.0, 1.0)) / kDeg;
   }
 }
 
