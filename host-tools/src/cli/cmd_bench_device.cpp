@@ -19,9 +19,10 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: suitkf bench device [--json] [--boards B,B...] [--clips A.bvh,B.bvh...] [--data DIR]\n"
-    "                           [--noise-deg D] [--seed N]\n"
+    "                           [--noise-deg D] [--seed N] [--no-calibration]\n"
     "  default: every clip of DIR/mocap/cmu (DIR: the repository's data/), boards host and\n"
-    "  mps2-an386 (the Cortex-M4F image in QEMU), 2 deg noise, seed 1\n";
+    "  mps2-an386 (the Cortex-M4F image in QEMU), 2 deg noise, seed 1; each row also with the\n"
+    "  sensors mounted 20 deg off and suitkf sim --calibrate (--no-calibration: not)\n";
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;
@@ -64,11 +65,13 @@ int run_bench_device(int argc, char** argv) {
       !args.take_value("--noise-deg", &noise, &error) || !args.take_value("--seed", &seed, &error))
     return usage_error(error);
   const bool json = args.take_flag("--json");
+  const bool no_calibration = args.take_flag("--no-calibration");
   std::vector<std::string> rest;
   if (!args.positionals(&rest, &error) || !rest.empty())
     return usage_error(error.empty() ? "unexpected arguments" : error);
   simrun::DeviceBenchOptions o;
   if (boards) o.boards = split(*boards);
+  o.calibration = !no_calibration;
   o.clips = clips ? split(*clips) : shipped_clips(data_dir.value_or(SUITKF_DATA_DIR));
   if (o.clips.empty()) return usage_error("no clips");
   double v = 0;

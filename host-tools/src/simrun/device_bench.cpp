@@ -22,21 +22,24 @@ std::string base_name(const std::string& path) {
 
 // One `suitkf sim` run; weight < 0 leaves the board's defaults.
 bool simulate(const DeviceBenchOptions& o, const std::string& clip, const BoardInfo& board,
-              bool gyro, float weight, SimResult* out, std::string* error) {
+              bool gyro, float weight, SimResult* out, std::string* error, bool calibrate = false) {
   sim::SensorModelParams params;
   params.noise_deg = o.noise_deg;
   params.gyro = gyro;
+  if (calibrate) params.mounting_deg = o.mounting_deg;
   SimOptions s;
   s.input = clip;
   s.board = board.name;
   s.model = uniform_sensor_model(*log::find_topology("suit23"), params);
   s.seed = o.seed;
   s.constraint_weight = weight;
+  s.calibrate = calibrate;
   s.run.elf = default_image_path(o.build_dir, board);
   s.run.work_dir = o.work_dir;
   s.log_path = o.work_dir + "/device-bench.skflog";
   const bool ok = run_simulation(s, out, error);
   std::remove(s.log_path.c_str());
+  std::remove((s.log_path + ".calibration").c_str());
   return ok;
 }
 
@@ -77,6 +80,17 @@ bool run_device_bench(const DeviceBenchOptions& o, std::vector<DeviceRow>* rows,
         row.dof_raw_deg = defaults.figures.raw.dof_violation_deg;
         row.dof_defaults_deg = defaults.figures.filtered.dof_violation_deg;
         row.frames_missed = missed(defaults) + missed(weight0);
+        if (o.calibration) {
+          SimResult calibrated;
+          if (!simulate(o, clip, *board, gyro, -1.0f, &calibrated, error, true)) return false;
+          row.calibrated = true;
+          row.calibrated_deg = calibrated.figures.filtered_rms_deg;
+          for (const FunctionalJoint& j : calibrated.functional_joints)
+            row.axis_error_max_deg = j.axis_error_deg < 0 || row.axis_error_max_deg < 0
+                                         ? -1.0
+                                         : std::max(row.axis_error_max_deg, j.axis_error_deg);
+          row.frames_missed += missed(calibrated);
+        }
         rows->push_back(row);
       }
     }
@@ -90,6 +104,8 @@ DeviceGoals device_goals(const DeviceRow& r) {
   g.beats_raw = r.defaults_deg <= (r.gyro ? 0.5 : 0.75) * r.raw_deg;
   g.no_joint_worse = r.worst_ratio <= 1.0;
   g.dof = r.dof_defaults_deg <= 0.2 * r.dof_raw_deg;
+  g.calibrated_beats_raw = r.calibrated && r.calibrated_deg <= (r.gyro ? 0.5 : 0.75) * r.raw_deg;
+  g.axes = r.calibrated && r.axis_error_max_deg >= 0 && r.axis_error_max_deg <= 3.0;
   return g;
 }
 
@@ -101,19 +117,29 @@ std::string device_bench_table(const DeviceBenchOptions& o, const std::vector<De
                 "noise, seed %llu\njoint-angle RMS error (deg) over every sensed joint; 'w0': the "
                 "same loop with the constraint weight 0 (goals: defaults <= 0.95 w0, <= 0.75 raw "
                 "orientation-only, <= 0.5 raw with the gyro, no joint worse than raw, DOF <= 20 %% "
-                "of raw)\n\n",
+                "of raw)\n",
                 o.noise_deg, static_cast<unsigned long long>(o.seed));
   out += line;
+  if (o.calibration) {
+    std::snprintf(line, sizeof line,
+                  "'cal': sensors mounted %.0f deg off, suitkf sim --calibrate (goals: the raw "
+                  "bounds against the perfectly mounted 'raw', every joint axis within 3 deg)\n",
+                  o.mounting_deg);
+    out += line;
+  }
+  out += "\n";
   out +=
       "clip     board       gyro   raw    w0  defaults  /w0   /raw  worst joint /raw        "
-      "DOF raw -> out  missed\n";
-  int pay = 0, raw = 0, joint = 0, dof = 0;
+      "DOF raw -> out  missed    cal  /raw  axes max\n";
+  int pay = 0, raw = 0, joint = 0, dof = 0, cal = 0, axes = 0;
   for (const DeviceRow& r : rows) {
     const DeviceGoals g = device_goals(r);
     pay += g.constraints_pay;
     raw += g.beats_raw;
     joint += g.no_joint_worse;
     dof += g.dof;
+    cal += g.calibrated_beats_raw;
+    axes += g.axes;
     std::snprintf(
         line, sizeof line,
         "%-8s %-11s %-4s %6.2f %5.2f %6.2f   %5.3f%s %5.3f%s %-14s %5.2f%s %6.2f -> %5.2f%s "
@@ -124,6 +150,13 @@ std::string device_bench_table(const DeviceBenchOptions& o, const std::vector<De
         g.no_joint_worse ? " " : "*", r.dof_raw_deg, r.dof_defaults_deg, g.dof ? " " : "*",
         r.frames_missed);
     out += line;
+    if (r.calibrated) {
+      out.pop_back();  // the row goes on
+      std::snprintf(line, sizeof line, " %6.2f %5.3f%s %6.2f%s\n", r.calibrated_deg,
+                    r.calibrated_deg / r.raw_deg, g.calibrated_beats_raw ? " " : "*",
+                    r.axis_error_max_deg, g.axes ? " " : "*");
+      out += line;
+    }
   }
   const int n = static_cast<int>(rows.size());
   std::snprintf(line, sizeof line,
@@ -131,6 +164,13 @@ std::string device_bench_table(const DeviceBenchOptions& o, const std::vector<De
                 "worse than raw %d/%d, DOF %d/%d\n",
                 pay, n, raw, n, joint, n, dof, n);
   out += line;
+  if (o.calibration) {
+    std::snprintf(line, sizeof line,
+                  "calibrated: below the perfectly mounted raw %d/%d, joint axes within 3 deg "
+                  "%d/%d\n",
+                  cal, n, axes, n);
+    out += line;
+  }
   return out;
 }
 
@@ -145,14 +185,18 @@ std::string device_bench_json(const DeviceBenchOptions& o, const std::vector<Dev
                   "%s{\"clip\": %s, \"board\": %s, \"gyro\": %s, \"raw_deg\": %.4f, "
                   "\"weight0_deg\": %.4f, \"defaults_deg\": %.4f, \"worst_joint\": %s, "
                   "\"worst_ratio\": %.4f, \"dof_raw_deg\": %.4f, \"dof_defaults_deg\": %.4f, "
-                  "\"frames_missed\": %d, \"goals\": {\"constraints_pay\": %s, \"beats_raw\": %s, "
-                  "\"no_joint_worse\": %s, \"dof\": %s}}",
+                  "\"frames_missed\": %d, \"calibrated\": %s, \"calibrated_deg\": %.4f, "
+                  "\"axis_error_max_deg\": %.4f, \"goals\": {\"constraints_pay\": %s, "
+                  "\"beats_raw\": %s, \"no_joint_worse\": %s, \"dof\": %s, "
+                  "\"calibrated_beats_raw\": %s, \"axes\": %s}}",
                   i ? ", " : "", json::json_string(r.clip).c_str(),
                   json::json_string(r.board).c_str(), r.gyro ? "true" : "false", r.raw_deg,
                   r.weight0_deg, r.defaults_deg, json::json_string(r.worst_joint).c_str(),
                   r.worst_ratio, r.dof_raw_deg, r.dof_defaults_deg, r.frames_missed,
+                  r.calibrated ? "true" : "false", r.calibrated_deg, r.axis_error_max_deg,
                   g.constraints_pay ? "true" : "false", g.beats_raw ? "true" : "false",
-                  g.no_joint_worse ? "true" : "false", g.dof ? "true" : "false");
+                  g.no_joint_worse ? "true" : "false", g.dof ? "true" : "false",
+                  g.calibrated_beats_raw ? "true" : "false", g.axes ? "true" : "false");
     out += buf;
   }
   return out + "]}\n";

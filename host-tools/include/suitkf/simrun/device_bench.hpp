@@ -17,6 +17,10 @@ struct DeviceBenchOptions {
   uint64_t seed = 1;
   std::string build_dir;  // where the board images are (default_image_path)
   std::string work_dir;   // logs and QEMU sockets
+  // Also each row with its sensors mounted `mounting_deg` off and `suitkf sim --calibrate` (the
+  // pose hold and the functional motion first: two sessions, about a minute in QEMU).
+  bool calibration = true;
+  double mounting_deg = 20.0;
 };
 
 struct DeviceRow {
@@ -28,7 +32,12 @@ struct DeviceRow {
   std::string worst_joint;  // the sensed joint whose defaults/raw ratio is the largest
   double worst_ratio = 0;
   double dof_raw_deg = 0, dof_defaults_deg = 0;  // DOF violation at the hinges
-  int frames_missed = 0;                         // pose frames lost in either run
+  int frames_missed = 0;                         // pose frames lost in any run
+  // With calibration (options.calibration): the output of the mis-mounted, calibrated suit, and
+  // the largest error of the joint axes the functional calibration found (-1: one refused).
+  bool calibrated = false;
+  double calibrated_deg = 0;
+  double axis_error_max_deg = 0;
 };
 
 // Runs every clip x board x {orientation, gyro} x {defaults, weight 0}; `progress` (may be null)
@@ -38,9 +47,11 @@ bool run_device_bench(const DeviceBenchOptions& options, std::vector<DeviceRow>*
 
 // The goals of issue 15, per row: defaults at most 0.95 x weight 0; at most 0.75 x raw
 // orientation-only and 0.5 x raw with the gyro; no sensed joint worse than raw; DOF violation at
-// most 20 % of raw.
+// most 20 % of raw; calibrated: the same bound against the raw error of the perfectly mounted
+// sensors, every axis within 3 deg.
 struct DeviceGoals {
   bool constraints_pay = false, beats_raw = false, no_joint_worse = false, dof = false;
+  bool calibrated_beats_raw = false, axes = false;
 };
 DeviceGoals device_goals(const DeviceRow& row);
 
