@@ -182,7 +182,7 @@ enum class CommandCode : uint8_t {
   kCalibrateMounting = 5,    // pose: the subject stands in it now; solve sensor mountings
   kRebootToBootloader = 6,   // magic must be kBootloaderMagic
   // segment, axis, vector: the joint's allowed axis `axis` (0 or 1) in its parent's frame at rest,
-  // a unit vector (the functional calibration's, suitkf sim --calibrate). Since firmware 0.3; an
+  // a unit vector (the functional calibration's, suitkf sim --calibrate). Since firmware 0.2; an
   // older device counts it as a receive error and sends no Ack.
   kSetJointAxis = 7,
 };
