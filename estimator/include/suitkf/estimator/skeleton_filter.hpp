@@ -426,7 +426,7 @@ class SkeletonFilter {
       step_segment_impl(i, sample, state_world[parent], rate_world_[parent], nullptr, S(0),
                         &sampled[i]);
     }
-    state_world[i] = multiply(state_world[parent], rotation_[i].quaternion());
+    state_world[i] = q_world_[i];  // the state's: step_segment_impl composed it on state_world
     if (on_output_) q_world_[i] = multiply(q_world_[parent], published(i, true));
   }
 
@@ -518,7 +518,8 @@ class SkeletonFilter {
       apply_joint_constraints(f, constraints_->axes[i], constraints_->weights[i]);
       f.renormalise();
     }
-    q_world_[i] = multiply(q_world_parent, f.quaternion());
+    // The root's parent is the identity: its product would give f's quaternion bit for bit.
+    q_world_[i] = is_root ? f.quaternion() : multiply(q_world_parent, f.quaternion());
     rate_world_[i] =
         is_root ? f.rate() : Vec3<S>(f.rate() + rotate_inverse(f.quaternion(), parent_rate));
   }
