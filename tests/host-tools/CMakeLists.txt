@@ -8,6 +8,7 @@ target_compile_definitions(edit_cli_test PRIVATE SUITKF_CLI="$<TARGET_FILE:suitk
 add_dependencies(edit_cli_test suitkf)
 suitkf_add_test(foot_contact_test SOURCES foot_contact_test.cpp LIBS suitkf::metrics LABELS unit)
 suitkf_add_test(clip_axis_fit_test SOURCES clip_axis_fit_test.cpp LIBS suitkf::edit suitkf::metrics LABELS unit)
+suitkf_add_test(discontinuity_test SOURCES discontinuity_test.cpp LIBS suitkf::edit LABELS unit)
 suitkf_add_test(clip_splice_test SOURCES clip_splice_test.cpp LIBS suitkf::edit suitkf::metrics LABELS unit)
 suitkf_add_test(axis_fit_test SOURCES axis_fit_test.cpp LIBS suitkf::calibration LABELS unit)
 suitkf_add_test(sensor_hinge_fit_test SOURCES sensor_hinge_fit_test.cpp LIBS suitkf::calibration LABELS unit)
