@@ -9,6 +9,7 @@ add_library(suitkf_linux_board STATIC
   src/can_sync_source.cpp
   src/configfs_gadget.cpp
   src/fd_io.cpp
+  src/file_config_store.cpp
   src/ffs_descriptors.cpp
   src/ffs_link.cpp
   src/gadget_link.cpp

@@ -8,7 +8,12 @@ target_include_directories(suitkf_firmware_test_support INTERFACE ${CMAKE_CURREN
                                                                   ${SUITKF_BOARDS_INCLUDE})
 target_link_libraries(suitkf_firmware_test_support INTERFACE suitkf::firmware)
 
+# With the Linux board's file store, the real one (a plain file, portable).
 suitkf_add_test(device_loop_test SOURCES device_loop_test.cpp
+                ${PROJECT_SOURCE_DIR}/boards/linux/src/file_config_store.cpp
+                LIBS suitkf_firmware_test_support LABELS unit)
+target_include_directories(device_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/boards/linux/include)
+suitkf_add_test(calibration_record_test SOURCES calibration_record_test.cpp
                 LIBS suitkf_firmware_test_support LABELS unit)
 suitkf_add_test(xbus_bus_source_test SOURCES xbus_bus_source_test.cpp
                 LIBS suitkf_firmware_test_support LABELS unit)

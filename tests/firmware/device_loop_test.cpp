@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "fakes/fake_clock.hpp"
 #include "fakes/fake_host_link.hpp"
 #include "fakes/fake_sensor_source.hpp"
+#include "suitkf/boards/linux/file_config_store.hpp"
 
 namespace suitkf::firmware {
 namespace {
@@ -73,7 +76,8 @@ struct Rig {
   LoopConfig config;
 
   explicit Rig(FakeSensorSource::Script script, bool run_without_host = true,
-               const SuitConfig& suit = kChainSuit, bool constraints = false)
+               const SuitConfig& suit = kChainSuit, bool constraints = false,
+               ConfigStore* store = nullptr)
       : source(&clock, kSensors, std::move(script)) {
     config.rate_hz = 100.0f;
     config.run_without_host = run_without_host;
@@ -85,6 +89,7 @@ struct Rig {
     ports.clock = &clock;
     ports.sensors = &source;
     ports.link = &link;
+    ports.store = store;
     EXPECT_EQ(loop.configure(suit, config, ports), Status::kOk);
   }
   void run(int frames) {
@@ -480,6 +485,53 @@ TEST(DeviceLoop, ADozenCommandsAtOnceAreAllServedOverTheNextBoundaries) {
     EXPECT_EQ(acks[k].ack.result, protocol::AckResult::kOk) << k;
   }
   EXPECT_EQ(rig.loop.estimation().uncertainty(2), 0.001f * kCommands);
+}
+
+// The calibration survives a restart: the mountings and a joint axis set before it are written
+// to the Linux board's file when the hold ends and read back by the next boot; a corrupt file is
+// reported and the suit runs uncalibrated.
+TEST(DeviceLoop, TheCalibrationIsKeptAcrossARestartAndACorruptOneIsRefused) {
+  const std::string path = ::testing::TempDir() + "device_loop_calibration.skcal";
+  std::remove(path.c_str());
+  const Quat<double> mount = axis_angle(1, 2, 3, 1.1);
+  auto held_pose = [&mount](int, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s)
+      out->push_back(sample(s, multiply(to_quat(kChainNPose[s]), conjugate(mount)), t));
+  };
+  linux_board::FileConfigStore store(path);
+  {
+    Rig rig(held_pose, true, kJointedChainSuit, true, &store);
+    EXPECT_EQ(rig.loop.stored_calibration(), RecordStatus::kEmpty);
+    rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+    rig.link.inject_command(joint_axis(2, 1, 0, 0, 0.6f, 0.8f));
+    rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 3));
+    rig.run(kHoldFrames + 3);
+    EXPECT_EQ(rig.loop.store_failures(), 0u);
+  }
+  {
+    Rig rig(all_sensors(), true, kJointedChainSuit, true, &store);  // the next boot
+    EXPECT_EQ(rig.loop.stored_calibration(), RecordStatus::kOk);
+    const BodyModel<kN>& m = rig.loop.estimation().model();
+    for (int s = 0; s < 3; ++s)
+      EXPECT_LT(angle_between_rad(to_quat(m.segments[s].q_sensor_segment), mount), 1e-5) << s;
+    EXPECT_EQ(m.segments[1].joint.axes[0][1], 0.6f);
+    EXPECT_EQ(m.segments[1].joint.axes[0][2], 0.8f);
+  }
+  std::FILE* f = std::fopen(path.c_str(), "r+b");
+  ASSERT_NE(f, nullptr);
+  std::fseek(f, 40, SEEK_SET);
+  std::fputc(0x5A, f);
+  std::fclose(f);
+  {
+    Rig rig(all_sensors(), true, kJointedChainSuit, true, &store);
+    EXPECT_EQ(rig.loop.stored_calibration(), RecordStatus::kBadCrc);
+    for (int s = 0; s < 3; ++s)
+      EXPECT_EQ(rig.loop.estimation().model().segments[s].q_sensor_segment[0], 1.0f) << s;
+    rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+    rig.run(3);
+    EXPECT_EQ(rig.poses().size(), 2u) << "it runs, uncalibrated";
+  }
+  std::remove(path.c_str());
 }
 
 TEST(DeviceLoop, CalibrationBeforeStartIsBusy) {

@@ -1,8 +1,9 @@
 # libFuzzer targets for every wire decoder and host-side file parser (tests/fuzz/targets), built
 # with clang++-14 as a separate tree by the fixture test fuzz_targets_build, then one bounded run
-# per target. 7 decoders x 8 s + 5 parsers x 6 s = 86 s of fuzzing, about 55 s of wall time on
+# per target. 8 decoders x 8 s + 5 parsers x 6 s = 94 s of fuzzing, about 60 s of wall time on
 # 2 cores with ctest -j2.
-set(SUITKF_FUZZ_TARGETS cobs suit_link_frame suit_link_stream suit_can xsens_can xbus bno08x_rvc)
+set(SUITKF_FUZZ_TARGETS cobs suit_link_frame suit_link_stream suit_can xsens_can xbus bno08x_rvc
+    calibration_record)
 set(SUITKF_FUZZ_SECONDS 8 CACHE STRING "Seconds each fuzz test runs a wire-decoder target")
 # The parsers of host-tools/, each with its longest input (a few frames of a CMU clip need 8 KiB)
 # and the committed seeds of tests/fuzz/corpus/<target>/ (the log has none: a binary format).

@@ -95,6 +95,8 @@ bool parse_board_options(int argc, const char* const* argv, BoardOptions* out, s
         return false;
       }
       o.rate_hz = static_cast<float>(r);
+    } else if (a == "--calibration") {
+      if (!value(&o.calibration_file)) return false;
     } else if (a == "--priority") {
       uint32_t p = 0;
       if (!value(&v)) return false;

@@ -16,6 +16,7 @@
 #include "suitkf/boards/linux/board_host.hpp"
 #include "suitkf/boards/linux/board_options.hpp"
 #include "suitkf/boards/linux/board_sensors.hpp"
+#include "suitkf/boards/linux/file_config_store.hpp"
 #include "suitkf/boards/linux/linux_suit.hpp"
 #include "suitkf/boards/linux/monotonic_clock.hpp"
 #include "suitkf/boards/suit_definition.hpp"
@@ -45,12 +46,19 @@ int run(const linux_board::BoardOptions& options) {
   ports.sensors = sensors.source();
   ports.link = &host.link();
   ports.losses = sensors.losses();
+  static linux_board::FileConfigStore store(options.calibration_file);
+  if (!options.calibration_file.empty()) ports.store = &store;
   firmware::LoopConfig config = boards::board_loop_config("linux", kLinuxBoardId);
   config.rate_hz = options.rate_hz;
   static firmware::DeviceLoop<double, boards::kSuitSegments> loop;  // large: not on the stack
   if (loop.configure(suit, config, ports) != Status::kOk) {
     std::fprintf(stderr, "suitkf-linux-board: the device loop rejected its configuration\n");
     return 1;
+  }
+  if (!options.calibration_file.empty()) {
+    // A refused calibration leaves the suit uncalibrated: say why, and run.
+    std::fprintf(stderr, "suitkf-linux-board: %s: %s\n", options.calibration_file.c_str(),
+                 firmware::to_string(loop.stored_calibration()));
   }
   if (options.priority > 0) {
     // A suit controller's loop thread: real-time, so that other work on the board cannot make it

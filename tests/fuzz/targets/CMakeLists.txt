@@ -11,11 +11,13 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 set(SUITKF_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../../..)
 set(decoder_includes ${SUITKF_ROOT}/hal/include ${SUITKF_ROOT}/drivers/protocol/include
-    ${SUITKF_ROOT}/drivers/sensors/include ${SUITKF_ROOT}/tests/support)
+    ${SUITKF_ROOT}/drivers/sensors/include ${SUITKF_ROOT}/tests/support
+    ${SUITKF_ROOT}/estimator/include ${SUITKF_ROOT}/firmware/include)
 # -O1 and frame pointers: the usual libFuzzer trade between speed and readable stacks.
 set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 
-set(SUITKF_FUZZ_TARGETS cobs suit_link_frame suit_link_stream suit_can xsens_can xbus bno08x_rvc)
+set(SUITKF_FUZZ_TARGETS cobs suit_link_frame suit_link_stream suit_can xsens_can xbus bno08x_rvc
+    calibration_record)
 foreach(t ${SUITKF_FUZZ_TARGETS})
   add_executable(fuzz_${t} ${t}_fuzz.cpp)
   target_include_directories(fuzz_${t} PRIVATE ${decoder_includes})

@@ -14,6 +14,7 @@
 #include "can_records.hpp"
 #include "seed_writer.hpp"
 #include "suit_link_samples.hpp"
+#include "suitkf/firmware/calibration_record.hpp"
 #include "suitkf/protocol/suit_link.hpp"
 #include "suitkf/sensors/bno08x_rvc.hpp"
 #include "suitkf/sensors/suit_can.hpp"
@@ -127,7 +128,7 @@ void can_corpora(const fs::path& root) {
     CanFrame t;
     t.id = xsens_can::Ids{}.sample_time;
     t.dlc = xsens_can::kSampleTimeDlc;
-    detail::store_be32(t.data, 4562336 + k);
+    sensors::detail::store_be32(t.data, 4562336 + k);
     fuzz::append_can_record(t, group);
     float q[4];
     unit_quaternion(1.1f * k, q);
@@ -136,7 +137,7 @@ void can_corpora(const fs::path& root) {
     CanFrame r;
     r.id = xsens_can::Ids{}.rate_of_turn;
     r.dlc = xsens_can::kRateDlc;
-    detail::store_be16(r.data, static_cast<uint16_t>(-256));  // -0.5 rad/s
+    sensors::detail::store_be16(r.data, static_cast<uint16_t>(-256));  // -0.5 rad/s
     fuzz::append_can_record(r, group);
   }
   CanFrame err;
@@ -208,6 +209,25 @@ void serial_corpora(const fs::path& root) {
 
 }  // namespace
 
+// ---- the stored calibration: records of 1, 5 and 23 segments
+void calibration_corpora(const fs::path& root) {
+  Corpus corpus(root, "calibration_record");
+  for (const int count : {1, 5, 23}) {
+    firmware::CalibrationRecord r;
+    r.topology_hash = 0x5EEDu + uint32_t(count);
+    r.count = static_cast<uint8_t>(count);
+    for (int i = 0; i < count; ++i) {
+      r.mounting[i][0] = std::cos(0.2f * float(i));
+      r.mounting[i][3] = std::sin(0.2f * float(i));
+      if (i % 2) r.axes[i][0][0] = 1.0f;
+    }
+    Bytes bytes(firmware::kMaxCalibrationRecordSize);
+    bytes.resize(firmware::encode_calibration(r, protocol::ByteSpan(bytes.data(), bytes.size())));
+    if (bytes.empty()) fail("encode_calibration refused a seed");
+    corpus.add(bytes);
+  }
+}
+
 int main(int argc, char** argv) {
   suitkf::fuzz::g_program = "fuzz_seed_corpora";
   if (argc != 2) {
@@ -218,5 +238,6 @@ int main(int argc, char** argv) {
   link_corpora(root);
   can_corpora(root);
   serial_corpora(root);
+  calibration_corpora(root);
   return g_ok ? 0 : 1;
 }

@@ -38,6 +38,8 @@ struct LoopPorts {
   hal::HostLink* link = nullptr;
   BoardControl* board = nullptr;              // optional: no bootloader without it
   const SampleLossCounter* losses = nullptr;  // optional: the source's bus-level losses
+  // optional: where the calibration is kept across a reset (calibration_record.hpp)
+  ConfigStore* store = nullptr;
 };
 
 inline constexpr size_t kMaxCommandsPerFrame = 16;
@@ -75,10 +77,16 @@ class DeviceLoop {
     diag_ = DiagnosticsReport{};
     diag_.start(next_us_);
     frames_in_interval_ = 0;
+    load_calibration();
     send_start_delimiter();
     send_hello();  // at boot, then once a second until the host speaks
     return Status::kOk;
   }
+
+  // What configure() found in the store: kOk (applied), kEmpty (no store, or nothing stored), or
+  // why a stored calibration was refused (the suit then runs uncalibrated).
+  RecordStatus stored_calibration() const { return stored_calibration_; }
+  uint32_t store_failures() const { return store_failures_; }  // saves that did not take
 
   // A new host on the link while the loop runs (the last one went away without a Stop: killed,
   // unplugged): greets it as configure() would, with the start delimiter and a hello (then once
@@ -129,7 +137,10 @@ class DeviceLoop {
     if (est_.calibrating()) {
       using Calibration = typename Estimation<S, N>::Calibration;
       const Calibration progress = est_.add_calibration_frame(latest_, frame_);
-      if (progress == Calibration::kDone) send_ack(calibration_command_, protocol::AckResult::kOk);
+      if (progress == Calibration::kDone) {
+        save_calibration();
+        send_ack(calibration_command_, protocol::AckResult::kOk);
+      }
       if (progress == Calibration::kFailed)
         send_ack(calibration_command_, protocol::AckResult::kFailed);
     }
@@ -198,6 +209,26 @@ class DeviceLoop {
     }
   }
 
+  void load_calibration() {
+    stored_calibration_ = RecordStatus::kEmpty;
+    size_t size = 0;
+    if (ports_.store == nullptr || !ports_.store->load(record_, sizeof record_, &size)) return;
+    CalibrationRecord r;
+    stored_calibration_ =
+        decode_calibration(protocol::ConstByteSpan(record_, size), est_.suit().topology_hash, &r);
+    if (stored_calibration_ == RecordStatus::kOk && est_.apply_calibration(r) != Status::kOk)
+      stored_calibration_ = RecordStatus::kBadValue;
+  }
+
+  // After a calibration: the mountings and the joint axes the host has set, for the next boot.
+  void save_calibration() {
+    if (ports_.store == nullptr) return;
+    CalibrationRecord r;
+    est_.export_calibration(&r);
+    const size_t n = encode_calibration(r, protocol::ByteSpan(record_, sizeof record_));
+    if (n == 0 || !ports_.store->save(record_, n)) ++store_failures_;
+  }
+
   uint32_t calibration_hold_frames() const {
     return static_cast<uint32_t>(config_.rate_hz * kCalibrationHoldS + 0.5f);
   }
@@ -256,6 +287,9 @@ class DeviceLoop {
   protocol::FrameDecoder decoder_;
   protocol::Command commands_[kMaxCommandsPerFrame];
   protocol::Command calibration_command_;  // the calibration whose Ack waits for its hold
+  uint8_t record_[kMaxCalibrationRecordSize] = {};
+  RecordStatus stored_calibration_ = RecordStatus::kEmpty;
+  uint32_t store_failures_ = 0;
   size_t command_count_ = 0;
   protocol::PoseFrame pose_;
   uint8_t wire_[protocol::kMaxWireFrameSize] = {};

@@ -7,6 +7,7 @@
 
 #include "suitkf/estimator/constraint_table.hpp"
 #include "suitkf/estimator/skeleton_filter.hpp"
+#include "suitkf/firmware/calibration_record.hpp"
 #include "suitkf/firmware/loop_config.hpp"
 #include "suitkf/firmware/mounting_calibration.hpp"
 #include "suitkf/firmware/suit_config.hpp"
@@ -91,6 +92,39 @@ class Estimation {
     model_.segments[segment].joint = joint;
     if (use_constraints_) constraints_.axes[segment] = joint_axes<S>(joint);
     return Status::kOk;
+  }
+
+  // The calibration as stored: every segment's mounting and its joint's first two axes.
+  void export_calibration(CalibrationRecord* r) const {
+    *r = CalibrationRecord{};
+    r->topology_hash = suit_->topology_hash;
+    r->count = static_cast<uint8_t>(model_.count);
+    for (int i = 0; i < model_.count; ++i) {
+      const Segment& seg = model_.segments[i];
+      for (int k = 0; k < 4; ++k) r->mounting[i][k] = seg.q_sensor_segment[k];
+      for (int a = 0; a < 2 && a < seg.joint.dof && seg.joint.dof <= 2; ++a)
+        for (int k = 0; k < 3; ++k) r->axes[i][a][k] = seg.joint.axes[a][k];
+    }
+  }
+
+  // A stored calibration back into the model (its topology checked by decode_calibration), then
+  // a restart on it. kBadArgument, and nothing changed, for another segment count or a record
+  // the model rejects.
+  Status apply_calibration(const CalibrationRecord& r) {
+    if (r.count != model_.count) return Status::kBadArgument;
+    BodyModel<N> candidate = model_;
+    for (int i = 0; i < model_.count; ++i) {
+      Segment& seg = candidate.segments[i];
+      for (int k = 0; k < 4; ++k) seg.q_sensor_segment[k] = r.mounting[i][k];
+      for (int a = 0; a < 2 && a < seg.joint.dof && seg.joint.dof <= 2; ++a) {
+        const float* axis = r.axes[i][a];
+        if (axis[0] == 0.0f && axis[1] == 0.0f && axis[2] == 0.0f) continue;  // not recorded
+        for (int k = 0; k < 3; ++k) seg.joint.axes[a][k] = axis[k];
+      }
+    }
+    if (candidate.validate() != Status::kOk) return Status::kBadArgument;
+    model_ = candidate;
+    return reset();
   }
 
   // The mounting calibration, over the wearer's hold of the pose: begin, then one add per

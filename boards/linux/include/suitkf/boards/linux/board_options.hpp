@@ -19,7 +19,9 @@ inline constexpr const char* kBoardUsage =
     "           --host-serial PATH[@BAUD]  a UART (default 1000000 baud)\n"
     "  --rate HZ    frames per second, 60..1000 (default 100, the suit's sensor rate)\n"
     "  --frames N   stop after N pose frames since the host's Start (default: until SIGTERM)\n"
-    "  --priority P run the loop thread SCHED_FIFO at priority P (1..99; needs CAP_SYS_NICE)\n";
+    "  --priority P run the loop thread SCHED_FIFO at priority P (1..99; needs CAP_SYS_NICE)\n"
+    "  --calibration FILE  keep the wearer's calibration in FILE across restarts (read at start,\n"
+    "               written when a calibration ends; a corrupt file is reported and ignored)\n";
 
 enum class SensorKind : uint8_t { kNone, kCan, kXbusTcp };
 enum class HostKind : uint8_t { kNone, kGadget, kTcp, kSerial };
@@ -36,8 +38,9 @@ struct BoardOptions {
   std::string serial_path;
   uint32_t serial_baud = 1000000;
   float rate_hz = 100.0f;
-  uint32_t frames = 0;  // 0: until SIGTERM
-  int priority = 0;     // SCHED_FIFO priority of the loop thread; 0: normal scheduling
+  uint32_t frames = 0;           // 0: until SIGTERM
+  int priority = 0;              // SCHED_FIFO priority of the loop thread; 0: normal scheduling
+  std::string calibration_file;  // empty: the calibration is not kept
   bool help = false;
 };
 
