@@ -21,7 +21,8 @@ set(boards ${SUITKF_ROOT}/boards)
 add_library(bench_common INTERFACE)
 target_include_directories(bench_common INTERFACE
   ${CMAKE_CURRENT_SOURCE_DIR}/include ${boards}/common/include ${SUITKF_ROOT}/firmware/include
-  ${SUITKF_ROOT}/estimator/include ${SUITKF_ROOT}/hal/include ${SUITKF_ROOT}/host-tools/src
+  ${SUITKF_ROOT}/estimator/include ${SUITKF_ROOT}/hal/include ${SUITKF_ROOT}/drivers/protocol/include
+  ${SUITKF_ROOT}/host-tools/src
   /usr/include/eigen3)
 # As the board images (boards/CMakeLists.txt): EIGEN_NO_MALLOC, NDEBUG, -O2.
 target_compile_definitions(bench_common INTERFACE EIGEN_NO_MALLOC NDEBUG)

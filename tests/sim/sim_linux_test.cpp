@@ -55,6 +55,37 @@ TEST(SimLinux, TheLinuxBoardProcessLogsEveryFrameAndMatchesTheHostBuild) {
   ::rmdir(work);
 }
 
+// The calibration over the Linux board's TCP link (real time: the 8 s calibration session, then
+// the clip's): the averaged pose hold and SetJointAxis give what the host build gives.
+TEST(SimLinux, TheCalibrationOnTheLinuxBoardMatchesTheHostBuild) {
+  char work[] = "/tmp/suitkf-simlc-XXXXXX";
+  ASSERT_NE(::mkdtemp(work), nullptr);
+  SimOptions l = options("linux", work), h = options("host", work);
+  std::string error;
+  for (SimOptions* o : {&l, &h}) {
+    ASSERT_TRUE(set_suit_sensor_param("mounting-deg", "20", &o->model, &error)) << error;
+    o->calibrate = true;
+    o->constraint_weight = -1;  // the boards' defaults
+    o->run.timeout_s = 60;
+  }
+  SimResult linux_run, host;
+  ASSERT_TRUE(run_simulation(l, &linux_run, &error)) << error;
+  ASSERT_TRUE(run_simulation(h, &host, &error)) << error;
+  EXPECT_TRUE(linux_run.calibrated);
+  EXPECT_EQ(linux_run.commands_failed, 0);
+  EXPECT_EQ(linux_run.frames_received, linux_run.board_frames);
+  ASSERT_EQ(linux_run.functional_joints.size(), host.functional_joints.size());
+  for (size_t k = 0; k < host.functional_joints.size(); ++k) {
+    EXPECT_NEAR(linux_run.functional_joints[k].axis_error_deg,
+                host.functional_joints[k].axis_error_deg, 0.05);
+  }
+  EXPECT_LT(max_output_difference_deg(linux_run, host), 0.05);
+  for (const char* f : {"/linux.skflog", "/host.skflog", "/linux.skflog.calibration",
+                        "/host.skflog.calibration"})
+    ::unlink((std::string(work) + f).c_str());
+  ::rmdir(work);
+}
+
 TEST(SimLinux, AMissingBoardProgramIsARuntimeFailureThatNamesIt) {
   SimOptions o = options("linux", "/tmp");
   o.run.elf = "/nonexistent/suitkf-linux-board";
