@@ -33,7 +33,8 @@ set(board_dir ${CMAKE_CURRENT_SOURCE_DIR}/${SUITKF_BOARD})
 if(SUITKF_BOARD MATCHES "^mps2-an38[56]$")
   set(board_sources ${board_dir}/board.cpp ${common}/src/mps2_board.cpp ${common}/src/cmsdk_uart.cpp)
 elseif(SUITKF_BOARD STREQUAL "stm32f405")
-  set(board_sources ${board_dir}/board.cpp ${board_dir}/stm32_usart.cpp ${board_dir}/rcc.cpp)
+  set(board_sources ${board_dir}/board.cpp ${board_dir}/stm32_usart.cpp ${board_dir}/rcc.cpp
+                    ${board_dir}/flash_store.cpp)
   # The CAN and USB drivers are compiled (and must stay compilable) but not linked: QEMU cannot
   # run them.
   add_library(stm32_bxcan OBJECT ${board_dir}/bxcan.cpp ${board_dir}/usb_otg_fs.cpp)

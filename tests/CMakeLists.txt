@@ -12,7 +12,7 @@ if(SUITKF_SANITIZE)
       suit_recording_test joint_file_test sensor_model_test sim_sensor_model_test tcp_stream_test
       can_test serial_umockdev_test usb_bulk_umockdev_test hid_umockdev_test device_loop_test
       xbus_bus_source_test filter_faults_test view_server_test xbus_source_faults_test
-      calibration_record_test)
+      calibration_record_test stm32_flash_store_test)
   add_custom_target(sanitize_tests)
   # Tests that drive other programs (QEMU images, the kernel guest, the browser, the fuzzers,
   # the MCU builds) are add_test() calls: they run in the host tree, so here they do nothing.

@@ -2,6 +2,7 @@
 // the sensor bus, USART2 (PA2/PA3) the host link, both at 1 Mbaud. bxcan.cpp and usb_otg_fs.cpp
 // hold the CAN and USB drivers of the real board; QEMU models neither controller, so this image
 // does not start them and the QEMU test exercises the USART path only.
+#include "flash_store.hpp"
 #include "rcc.hpp"
 #include "stm32_registers.hpp"
 #include "stm32_usart.hpp"
@@ -61,6 +62,12 @@ int main() {
   io.clock = &g_clock;
   io.sensor_port = &g_sensor_uart;
   io.link = &g_link;
+#if !defined(SUITKF_SEMIHOSTING)
+  // The hardware image keeps the calibration in flash sector 11; QEMU does not model the flash
+  // interface, so its test images run without a store (flash_store.hpp).
+  static stm32::FlashSectorStore store;
+  io.store = &store;
+#endif
   io.name = "stm32f405";
   io.board_id = 405;
   run_board<float>(io);

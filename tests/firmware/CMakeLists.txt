@@ -15,6 +15,12 @@ suitkf_add_test(device_loop_test SOURCES device_loop_test.cpp
 target_include_directories(device_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/boards/linux/include)
 suitkf_add_test(calibration_record_test SOURCES calibration_record_test.cpp
                 LIBS suitkf_firmware_test_support LABELS unit)
+# The stm32f405's configuration sector driver on the host, against a model of the flash interface
+# (QEMU does not model it): the register accesses go to the test through cortex_m.hpp's host seam.
+suitkf_add_test(stm32_flash_store_test SOURCES stm32_flash_store_test.cpp
+                ${PROJECT_SOURCE_DIR}/boards/stm32f405/flash_store.cpp
+                LIBS suitkf_firmware_test_support LABELS unit)
+target_include_directories(stm32_flash_store_test PRIVATE ${PROJECT_SOURCE_DIR}/boards/stm32f405)
 suitkf_add_test(xbus_bus_source_test SOURCES xbus_bus_source_test.cpp
                 LIBS suitkf_firmware_test_support LABELS unit)
 # The MPS2 sensor UART driver on the host, against a model of QEMU's CMSDK UART (the register

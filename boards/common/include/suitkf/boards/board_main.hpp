@@ -23,6 +23,7 @@ struct BoardIo {
   hal::BytePort* sensor_port = nullptr;
   hal::HostLink* link = nullptr;
   firmware::BoardControl* control = nullptr;
+  firmware::ConfigStore* store = nullptr;  // where the calibration is kept, if the board has one
   const char* name = "";
   uint16_t board_id = 0;
 };
@@ -37,6 +38,7 @@ template <class S>
   ports.link = io.link;
   ports.board = io.control;
   ports.losses = &source;
+  ports.store = io.store;
   const Status st = loop.configure(kSuit, board_loop_config(io.name, io.board_id), ports);
 #if defined(SUITKF_SEMIHOSTING)
   if (st != Status::kOk) semihosting::exit(2);
