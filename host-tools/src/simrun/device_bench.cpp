@@ -85,6 +85,7 @@ bool run_device_bench(const DeviceBenchOptions& o, std::vector<DeviceRow>* rows,
           if (!simulate(o, clip, *board, gyro, -1.0f, &calibrated, error, true)) return false;
           row.calibrated = true;
           row.calibrated_deg = calibrated.figures.filtered_rms_deg;
+          row.dof_calibrated_deg = calibrated.figures.filtered.dof_violation_deg;
           for (const FunctionalJoint& j : calibrated.functional_joints)
             row.axis_error_max_deg = j.axis_error_deg < 0 || row.axis_error_max_deg < 0
                                          ? -1.0
@@ -130,7 +131,7 @@ std::string device_bench_table(const DeviceBenchOptions& o, const std::vector<De
   out += "\n";
   out +=
       "clip     board       gyro   raw    w0  defaults  /w0   /raw  worst joint /raw        "
-      "DOF raw -> out  missed    cal  /raw  axes max\n";
+      "DOF raw -> out  missed    cal  /raw  axes max  DOF cal\n";
   int pay = 0, raw = 0, joint = 0, dof = 0, cal = 0, axes = 0;
   for (const DeviceRow& r : rows) {
     const DeviceGoals g = device_goals(r);
@@ -152,9 +153,9 @@ std::string device_bench_table(const DeviceBenchOptions& o, const std::vector<De
     out += line;
     if (r.calibrated) {
       out.pop_back();  // the row goes on
-      std::snprintf(line, sizeof line, " %6.2f %5.3f%s %6.2f%s\n", r.calibrated_deg,
+      std::snprintf(line, sizeof line, " %6.2f %5.3f%s %6.2f%s  %6.2f\n", r.calibrated_deg,
                     r.calibrated_deg / r.raw_deg, g.calibrated_beats_raw ? " " : "*",
-                    r.axis_error_max_deg, g.axes ? " " : "*");
+                    r.axis_error_max_deg, g.axes ? " " : "*", r.dof_calibrated_deg);
       out += line;
     }
   }
@@ -177,26 +178,27 @@ std::string device_bench_table(const DeviceBenchOptions& o, const std::vector<De
 std::string device_bench_json(const DeviceBenchOptions& o, const std::vector<DeviceRow>& rows) {
   std::string out = "{\"noise_deg\": " + std::to_string(o.noise_deg) +
                     ", \"seed\": " + std::to_string(o.seed) + ", \"rows\": [";
-  char buf[640];
+  char buf[1024];
   for (size_t i = 0; i < rows.size(); ++i) {
     const DeviceRow& r = rows[i];
     const DeviceGoals g = device_goals(r);
-    std::snprintf(buf, sizeof buf,
-                  "%s{\"clip\": %s, \"board\": %s, \"gyro\": %s, \"raw_deg\": %.4f, "
-                  "\"weight0_deg\": %.4f, \"defaults_deg\": %.4f, \"worst_joint\": %s, "
-                  "\"worst_ratio\": %.4f, \"dof_raw_deg\": %.4f, \"dof_defaults_deg\": %.4f, "
-                  "\"frames_missed\": %d, \"calibrated\": %s, \"calibrated_deg\": %.4f, "
-                  "\"axis_error_max_deg\": %.4f, \"goals\": {\"constraints_pay\": %s, "
-                  "\"beats_raw\": %s, \"no_joint_worse\": %s, \"dof\": %s, "
-                  "\"calibrated_beats_raw\": %s, \"axes\": %s}}",
-                  i ? ", " : "", json::json_string(r.clip).c_str(),
-                  json::json_string(r.board).c_str(), r.gyro ? "true" : "false", r.raw_deg,
-                  r.weight0_deg, r.defaults_deg, json::json_string(r.worst_joint).c_str(),
-                  r.worst_ratio, r.dof_raw_deg, r.dof_defaults_deg, r.frames_missed,
-                  r.calibrated ? "true" : "false", r.calibrated_deg, r.axis_error_max_deg,
-                  g.constraints_pay ? "true" : "false", g.beats_raw ? "true" : "false",
-                  g.no_joint_worse ? "true" : "false", g.dof ? "true" : "false",
-                  g.calibrated_beats_raw ? "true" : "false", g.axes ? "true" : "false");
+    std::snprintf(
+        buf, sizeof buf,
+        "%s{\"clip\": %s, \"board\": %s, \"gyro\": %s, \"raw_deg\": %.4f, "
+        "\"weight0_deg\": %.4f, \"defaults_deg\": %.4f, \"worst_joint\": %s, "
+        "\"worst_ratio\": %.4f, \"dof_raw_deg\": %.4f, \"dof_defaults_deg\": %.4f, "
+        "\"frames_missed\": %d, \"calibrated\": %s, \"calibrated_deg\": %.4f, "
+        "\"axis_error_max_deg\": %.4f, \"dof_calibrated_deg\": %.4f, \"goals\": "
+        "{\"constraints_pay\": %s, "
+        "\"beats_raw\": %s, \"no_joint_worse\": %s, \"dof\": %s, "
+        "\"calibrated_beats_raw\": %s, \"axes\": %s}}",
+        i ? ", " : "", json::json_string(r.clip).c_str(), json::json_string(r.board).c_str(),
+        r.gyro ? "true" : "false", r.raw_deg, r.weight0_deg, r.defaults_deg,
+        json::json_string(r.worst_joint).c_str(), r.worst_ratio, r.dof_raw_deg, r.dof_defaults_deg,
+        r.frames_missed, r.calibrated ? "true" : "false", r.calibrated_deg, r.axis_error_max_deg,
+        r.dof_calibrated_deg, g.constraints_pay ? "true" : "false", g.beats_raw ? "true" : "false",
+        g.no_joint_worse ? "true" : "false", g.dof ? "true" : "false",
+        g.calibrated_beats_raw ? "true" : "false", g.axes ? "true" : "false");
     out += buf;
   }
   return out + "]}\n";

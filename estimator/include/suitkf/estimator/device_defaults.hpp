@@ -15,6 +15,13 @@ namespace suitkf {
 // violation is within 2 sigma 95 % of the time). Scanned on the device path (docs/results.md):
 // 0.5, 1, 1.5, 2 and off; the lower, the safer where the model is wrong, 1 and 0.5 alike.
 constexpr float kWornSuitConstraintGate = 1.0f;
+// The gate of a joint whose axes were measured on the subject (`suitkf edit`'s fit to the clip's
+// own motion): the usual three-sigma test of a model that is right. Measured offline on a walk with
+// its hinges turned 20 deg (tests/host-tools/clip_axis_fit_test.cpp): the off-axis rotation 1.04
+// deg at gate 1, 0.53 at 3. On the device path it does not pay for the joints the functional
+// calibration set (`suitkf bench device`: errors up to 3 % higher, the DOF violation the same;
+// docs/results.md), so the boards keep kWornSuitConstraintGate for every joint.
+constexpr float kCalibratedJointGate = 3.0f;
 // The adaptation's time constant: a quarter of a stride (a walking stride lasts about a second),
 // so that the model error follows a joint's angle through the stride.
 constexpr float kWornSuitAdaptTimeS = 0.25f;

@@ -8,16 +8,13 @@
 
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/calibration/axis_fit.hpp"
+#include "suitkf/estimator/device_defaults.hpp"
 
 namespace suitkf::edit {
 
-// The constraints' consistency gate (ConstraintSettings::gate, in standard deviations) when the
-// axes are the clip's own: the usual three-sigma test of a model that is right. The boards' one
-// standard deviation (worn_suit_constraint_settings) guards a table fitted to nobody in
-// particular; a fitted model is dragged only by violations that its noise cannot explain.
-// Measured on a walk with its hinges turned 20 deg (tests/host-tools/clip_axis_fit_test.cpp,
-// docs/results.md): the off-axis rotation falls from 1.04 deg at gate 1 to 0.53 at gate 3.
-constexpr float kFittedModelGate = 3.0f;
+// The constraints' consistency gate when the axes are the clip's own: a calibrated joint's
+// (device_defaults.hpp), where the boards' one sigma guards a table fitted to nobody.
+constexpr float kFittedModelGate = kCalibratedJointGate;
 
 // One fit per joint of `clip` (table[j] is joint j's spec); joints that are not hinges or
 // two-axis joints come back kNotFitted with their table spec.

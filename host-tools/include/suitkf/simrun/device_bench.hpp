@@ -37,6 +37,7 @@ struct DeviceRow {
   // the largest error of the joint axes the functional calibration found (-1: one refused).
   bool calibrated = false;
   double calibrated_deg = 0;
+  double dof_calibrated_deg = 0;  // DOF violation at the hinges, calibrated
   double axis_error_max_deg = 0;
 };
 
