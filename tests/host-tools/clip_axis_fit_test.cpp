@@ -111,6 +111,22 @@ TEST(ClipAxisFit, FindsTurnedHingesInNoisyRealMotionAndKeepsTheirFlexion) {
   std::printf("hinge off-axis (deg):    input %.3f, off %.3f, table %.3f, fitted %.3f\n",
               input.off_axis_rms_deg, none.off_axis_rms_deg, on_table.off_axis_rms_deg,
               on_fit.off_axis_rms_deg);
+  // The gate scanned on the fitted axes (docs/results.md quotes these lines): the off-axis
+  // rotation and the hinge angle error, without and with the adaptation.
+  double off_gate1 = 0, off_gate3 = 0;
+  for (const float gate : {0.0f, 1.0f, 2.0f, 3.0f}) {
+    for (const float adapt : {0.0f, kWornSuitAdaptTimeS}) {
+      ClipFilterOptions o = fitted;
+      o.constraint_settings.gate = gate;
+      o.constraint_settings.adapt_time_s = adapt;
+      const metrics::HingeFigures h = run(noisy, turned.clip, o, reference);
+      std::printf("gate %.0f, adaptation %.2f s: off-axis %.3f deg, hinge angle error %.3f deg\n",
+                  gate, adapt, h.off_axis_rms_deg, h.allowed_error_rms_deg);
+      if (adapt > 0 && gate == 1.0f) off_gate1 = h.off_axis_rms_deg;
+      if (adapt > 0 && gate == 3.0f) off_gate3 = h.off_axis_rms_deg;
+    }
+  }
+  EXPECT_LT(off_gate3, off_gate1) << "the three-sigma gate removes more of the off-axis rotation";
   EXPECT_LE(on_fit.allowed_error_rms_deg, none.allowed_error_rms_deg * 1.01);
   EXPECT_LT(on_fit.off_axis_rms_deg, on_table.off_axis_rms_deg);
   EXPECT_LT(on_fit.off_axis_rms_deg, 0.25 * none.off_axis_rms_deg);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "suitkf/calibration/block_jackknife.hpp"
+
 namespace suitkf::calibration {
 namespace {
 
@@ -92,18 +94,12 @@ AxisFit fit_joint_axes(const std::vector<Eigen::Quaterniond>& q_parent_joint,
                    std::to_string(n) + " frames, at least " + std::to_string(kMinFitFrames));
   }
   // Second moments per block, for the fit and for its jackknife.
-  std::array<Eigen::Matrix3d, kJackknifeBlocks> block_sum;
-  std::array<int, kJackknifeBlocks> block_count{};
-  for (Eigen::Matrix3d& m : block_sum) m.setZero();
-  Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
+  BlockMeans moments(n);
   for (int f = 0; f < n; ++f) {
     const Eigen::Vector3d w = rotation_vector(q_parent_joint[f]);
-    const int b = static_cast<int>(int64_t(f) * kJackknifeBlocks / n);
-    block_sum[b] += w * w.transpose();
-    ++block_count[b];
-    total += w * w.transpose();
+    moments.add(f, w * w.transpose());
   }
-  const Eigen3 e = eigen_descending(total / n);
+  const Eigen3 e = eigen_descending(moments.mean());
   const Eigen::Vector3d table_dir = table_direction(table);
   AxisFit fit;
   fit.joint = table;
@@ -114,17 +110,11 @@ AxisFit fit_joint_axes(const std::vector<Eigen::Quaterniond>& q_parent_joint,
   fit.off_model_deg = std::sqrt(std::max(0.0, table.dof == 1 ? l[1] + l[2] : l[2])) * kDeg;
   fit.angle_to_table_deg = std::acos(std::clamp(fit.direction.dot(table_dir), -1.0, 1.0)) * kDeg;
 
-  Eigen::Vector3d leave_out[kJackknifeBlocks];
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (int b = 0; b < kJackknifeBlocks; ++b) {
-    const Eigen3 eb = eigen_descending((total - block_sum[b]) / double(n - block_count[b]));
-    leave_out[b] = fitted_direction(eb, table.dof, fit.direction);
-    mean += leave_out[b] / kJackknifeBlocks;
-  }
-  double spread = 0;
-  for (const Eigen::Vector3d& d : leave_out) spread += (d - mean).squaredNorm();
-  fit.uncertainty_deg =
-      std::sqrt(spread * (kJackknifeBlocks - 1) / double(kJackknifeBlocks)) * kDeg;
+  LeaveOneOut leave_out;
+  for (int b = 0; b < kJackknifeBlocks; ++b)
+    leave_out[b] =
+        fitted_direction(eigen_descending(moments.mean_without(b)), table.dof, fit.direction);
+  fit.uncertainty_deg = jackknife_error_deg(leave_out);
 
   if (fit.excitation_deg < settings.min_excitation_deg) {
     fit.outcome = AxisFitOutcome::kNotExcited;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "suitkf/calibration/block_jackknife.hpp"
+
 namespace suitkf::calibration {
 namespace {
 
@@ -63,19 +65,12 @@ SensorHingeFit fit_hinge_between_sensors(const std::vector<Eigen::Quaterniond>& 
     return refused(AxisFitOutcome::kTooFewFrames,
                    std::to_string(n) + " frames, at least " + std::to_string(kMinFitFrames));
   }
-  std::array<Eigen::Matrix3d, kJackknifeBlocks> block_sum;
-  std::array<int, kJackknifeBlocks> block_count{};
-  for (Eigen::Matrix3d& m : block_sum) m.setZero();
-  Eigen::Matrix3d total = Eigen::Matrix3d::Zero();
+  BlockMeans rotations(n);
   for (int t = 0; t < n; ++t) {
-    const Eigen::Matrix3d r =
-        (q_parent[t].normalized().conjugate() * q_child[t].normalized()).toRotationMatrix();
-    const int b = static_cast<int>(int64_t(t) * kJackknifeBlocks / n);
-    block_sum[b] += r;
-    ++block_count[b];
-    total += r;
+    rotations.add(
+        t, (q_parent[t].normalized().conjugate() * q_child[t].normalized()).toRotationMatrix());
   }
-  const AxisPair best = first_singular_pair(total / n, Eigen::Vector3d::UnitX());
+  const AxisPair best = first_singular_pair(rotations.mean(), Eigen::Vector3d::UnitX());
   SensorHingeFit fit;
   fit.axis_in_parent_sensor = best.parent;
   fit.axis_in_child_sensor = best.child;
@@ -83,21 +78,13 @@ SensorHingeFit fit_hinge_between_sensors(const std::vector<Eigen::Quaterniond>& 
       std::sqrt(std::max(0.0, -2.0 * std::log(std::clamp(best.r, 1e-12, 1.0)))) * kDeg;
   fit.violation_rms_deg = hinge_violation_rms_deg(q_parent, q_child, best.parent, best.child);
 
-  std::array<AxisPair, kJackknifeBlocks> leave_out;
-  Eigen::Vector3d mean_parent = Eigen::Vector3d::Zero(), mean_child = Eigen::Vector3d::Zero();
+  LeaveOneOut parent, child;
   for (int b = 0; b < kJackknifeBlocks; ++b) {
-    leave_out[b] =
-        first_singular_pair((total - block_sum[b]) / double(n - block_count[b]), best.child);
-    mean_parent += leave_out[b].parent / kJackknifeBlocks;
-    mean_child += leave_out[b].child / kJackknifeBlocks;
+    const AxisPair p = first_singular_pair(rotations.mean_without(b), best.child);
+    parent[b] = p.parent;
+    child[b] = p.child;
   }
-  double spread_parent = 0, spread_child = 0;
-  for (const AxisPair& p : leave_out) {
-    spread_parent += (p.parent - mean_parent).squaredNorm();
-    spread_child += (p.child - mean_child).squaredNorm();
-  }
-  const double factor = (kJackknifeBlocks - 1) / double(kJackknifeBlocks);
-  fit.uncertainty_deg = std::sqrt(std::max(spread_parent, spread_child) * factor) * kDeg;
+  fit.uncertainty_deg = std::max(jackknife_error_deg(parent), jackknife_error_deg(child));
 
   char text[160];
   if (fit.excitation_deg < settings.min_excitation_deg) {

@@ -29,19 +29,19 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
+// "A:B" with 0 <= A < B, whole numbers.
 bool parse_range(const std::string& text, int* first, int* end) {
   const size_t colon = text.find(':');
   if (colon == std::string::npos) return false;
-  try {
-    size_t used = 0;
-    *first = std::stoi(text.substr(0, colon), &used);
-    if (used != colon) return false;
-    const std::string tail = text.substr(colon + 1);
-    *end = std::stoi(tail, &used);
-    return used == tail.size() && *first >= 0 && *end > *first;
-  } catch (...) {
+  double a = 0, b = 0;
+  std::string error;
+  if (!Args::to_double("--functional-frames", text.substr(0, colon), &a, &error) ||
+      !Args::to_double("--functional-frames", text.substr(colon + 1), &b, &error))
     return false;
-  }
+  if (!(a >= 0 && b > a && b <= 1e9) || a != double(int(a)) || b != double(int(b))) return false;
+  *first = int(a);
+  *end = int(b);
+  return true;
 }
 
 }  // namespace

@@ -295,6 +295,20 @@ class SkeletonFilter {
     }
   }
 
+  // The segments from `foot` up to the root's child, foot first; returns how many.
+  int chain_below_root(int foot, int* chain) const {
+    int length = 0;
+    for (int i = foot; i > 0; i = model_->segments[i].parent) chain[length++] = i;
+    return length;
+  }
+
+  // Where contact point c is held: its anchor, on the floor.
+  static Vec3<S> contact_target(const ConstraintTable<S, N>& t, int c) {
+    Vec3<S> target = t.anchor[c];
+    target[t.up_axis] = t.floor_height;
+    return target;
+  }
+
   // What the root cannot satisfy (both feet down, at odds), the legs do: for each point in contact,
   // each segment of its chain below the root, top down, gets the point's position as a
   // pseudo-measurement (the joint-position constraint of METHOD.md 2.4) with the others held
@@ -309,8 +323,8 @@ class SkeletonFilter {
       if (!(contacts & (1u << c)) || !t.anchored[c]) continue;
       const int foot = t.contact_segment[c];
       int chain[N];
-      int length = 0;
-      for (int i = foot; i > 0; i = model_->segments[i].parent) chain[length++] = i;
+      const int length = chain_below_root(foot, chain);
+      const Vec3<S> target = contact_target(t, c);
       // Top down, so each segment's point-from-joint vector uses only the rotations below it,
       // which this pass has not changed yet: one copy of them serves the whole chain.
       Quat<S> q_rel[N];
@@ -318,8 +332,6 @@ class SkeletonFilter {
       for (int k = length - 1; k >= 0; --k) {
         const int seg = chain[k];
         if (!reports_[seg].initialized) continue;
-        Vec3<S> target = t.anchor[c];
-        target[t.up_axis] = t.floor_height;
         const Vec3<S> error = world_point(foot, t.contact_offset[c]) - target;
         const Vec3<S> d = point_from_joint(*model_, q_rel, seg, foot, t.contact_offset[c]);
         const Quat<S> q_world_parent = q_world_[model_->segments[seg].parent];
@@ -350,15 +362,13 @@ class SkeletonFilter {
       if (!(contacts & (1u << c)) || !t.anchored[c]) continue;
       const int foot = t.contact_segment[c];
       int chain[N];
-      int length = 0;
-      for (int i = foot; i > 0; i = model_->segments[i].parent) chain[length++] = i;
+      const int length = chain_below_root(foot, chain);
+      const Vec3<S> target = contact_target(t, c);
       Quat<S> q_rel[N];
       for (int i = 0; i < count(); ++i) q_rel[i] = q_parent_segment(i);
       for (int k = length - 1; k >= 0; --k) {
         const int seg = chain[k];
         if (!reports_[seg].initialized) continue;
-        Vec3<S> target = t.anchor[c];
-        target[t.up_axis] = t.floor_height;
         const Vec3<S> error = world_point(foot, t.contact_offset[c]) - target;
         const Vec3<S> d = point_from_joint(*model_, q_rel, seg, foot, t.contact_offset[c]);
         QuaternionPosterior<S> post(has_corrected[seg] ? corrected[seg] : q_rel[seg],

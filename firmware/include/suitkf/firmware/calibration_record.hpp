@@ -6,10 +6,10 @@
 //   per segment: q_sensor_segment 4 x f32 (w x y z), axes 2 x 3 x f32 (the joint's first two
 //   allowed axes; zero where it has fewer),
 //   CRC-32C u32.
-// decode_calibration never reads outside its input and accepts only finite, unit values.
+// decode_calibration never reads outside its input and accepts only finite, unit values (within
+// kUnitTolerance, as BodyModel::validate does).
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -87,14 +87,11 @@ inline size_t encode_calibration(const CalibrationRecord& r, protocol::ByteSpan 
 }
 
 namespace detail {
-inline bool finite_unit_or_zero(const float* v, int n, bool zero_allowed) {
-  float s = 0.0f;
-  for (int k = 0; k < n; ++k) {
-    if (!std::isfinite(v[k])) return false;
-    s += v[k] * v[k];
-  }
-  if (zero_allowed && s == 0.0f) return true;
-  return std::fabs(s - 1.0f) <= 2.0f * kUnitTolerance;
+// The body model's own test (body_model.hpp), with an all-zero axis allowed: "not recorded".
+inline bool unit_or_zero(const float* v, int n, bool zero_allowed) {
+  if (!suitkf::detail::all_finite(v, n)) return false;
+  if (zero_allowed && v[0] == 0.0f && v[1] == 0.0f && v[2] == 0.0f) return true;
+  return suitkf::detail::is_unit(v, n);
 }
 }  // namespace detail
 
@@ -121,9 +118,9 @@ inline RecordStatus decode_calibration(protocol::ConstByteSpan in, uint32_t topo
     for (float& v : rec.mounting[i]) v = protocol::wire::bits_float(r.u32());
     for (auto& axis : rec.axes[i])
       for (float& v : axis) v = protocol::wire::bits_float(r.u32());
-    if (!detail::finite_unit_or_zero(rec.mounting[i], 4, false) ||
-        !detail::finite_unit_or_zero(rec.axes[i][0], 3, true) ||
-        !detail::finite_unit_or_zero(rec.axes[i][1], 3, true))
+    if (!detail::unit_or_zero(rec.mounting[i], 4, false) ||
+        !detail::unit_or_zero(rec.axes[i][0], 3, true) ||
+        !detail::unit_or_zero(rec.axes[i][1], 3, true))
       return RecordStatus::kBadValue;
   }
   *out = rec;
