@@ -56,7 +56,9 @@ TEST(SimLinux, TheLinuxBoardProcessLogsEveryFrameAndMatchesTheHostBuild) {
 }
 
 // The calibration over the Linux board's TCP link (real time: the 8 s calibration session, then
-// the clip's): the averaged pose hold and SetJointAxis give what the host build gives.
+// the clip's): the averaged pose hold and SetJointAxis give what the host build gives, up to when
+// the hold begins (the commands reach the process some frames into the stream: another second of
+// the pose is averaged; see sim_qemu_test.cpp).
 TEST(SimLinux, TheCalibrationOnTheLinuxBoardMatchesTheHostBuild) {
   char work[] = "/tmp/suitkf-simlc-XXXXXX";
   ASSERT_NE(::mkdtemp(work), nullptr);
@@ -76,12 +78,14 @@ TEST(SimLinux, TheCalibrationOnTheLinuxBoardMatchesTheHostBuild) {
   EXPECT_EQ(linux_run.frames_received, linux_run.board_frames);
   ASSERT_EQ(linux_run.functional_joints.size(), host.functional_joints.size());
   for (size_t k = 0; k < host.functional_joints.size(); ++k) {
+    EXPECT_LT(linux_run.functional_joints[k].axis_error_deg, 3.0);
     EXPECT_NEAR(linux_run.functional_joints[k].axis_error_deg,
-                host.functional_joints[k].axis_error_deg, 0.05);
+                host.functional_joints[k].axis_error_deg, 0.5);
   }
-  EXPECT_LT(max_output_difference_deg(linux_run, host), 0.05);
-  for (const char* f : {"/linux.skflog", "/host.skflog", "/linux.skflog.calibration",
-                        "/host.skflog.calibration"})
+  EXPECT_LT(max_output_difference_deg(linux_run, host), 1.0);
+  EXPECT_NEAR(linux_run.figures.filtered_rms_deg, host.figures.filtered_rms_deg, 0.05);
+  for (const char* f :
+       {"/linux.skflog", "/host.skflog", "/linux.skflog.calibration", "/host.skflog.calibration"})
     ::unlink((std::string(work) + f).c_str());
   ::rmdir(work);
 }
