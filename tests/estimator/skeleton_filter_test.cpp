@@ -315,6 +315,87 @@ TYPED_TEST(SkeletonFilterGate, ABurstOfUnrelatedOutliersIsNeverReacquired) {
             0.03);
 }
 
+// A chain of four segments, each turning at its own rate relative to its parent; `jump_deg` turns
+// the local rotation of segment `jumped` (and so the global orientations of it and everything
+// below it) by that much.
+struct FourSegments {
+  BodyModel<4> model;
+  FourSegments() {
+    const Segment s[] = {{"root", kNoParent, {0, 0, 0}, true, {1, 0, 0, 0}, {}},
+                         {"a", 0, {0, 0.3f, 0}, true, {1, 0, 0, 0}, {}},
+                         {"b", 1, {0, 0.3f, 0}, true, {1, 0, 0, 0}, {}},
+                         {"c", 2, {0, 0.3f, 0}, true, {1, 0, 0, 0}, {}}};
+    EXPECT_EQ(model.assign(s, 4), Status::kOk);
+  }
+  template <class S>
+  static FrameInput<S, 4> frame(int k, int jumped = -1, double jump_deg = 0) {
+    const Vec3<double> rates[4] = {
+        {0.4, -0.9, 0.6}, {1.1, 0.2, -0.7}, {-0.5, 0.8, 0.3}, {0.2, 0.2, 1.0}};
+    const Vec3<double> jump_axis = Vec3<double>(1, 2, -1).normalized();
+    FrameInput<S, 4> in;
+    Quat<double> world = quat_identity<double>();
+    for (int i = 0; i < 4; ++i) {
+      Quat<double> local = rotation_increment<double>(rates[i] * (0.01 * k));
+      if (i == jumped)
+        local = multiply(local, rotation_increment<double>(jump_axis * (jump_deg * M_PI / 180)));
+      world = multiply(world, local);
+      in.sensors[i].q_world_sensor = world.template cast<S>();
+      in.sensors[i].flags = kHasOrientation;
+    }
+    return in;
+  }
+};
+
+// A whole-body jump (segment a turned 90 degrees, so that three of the four samples move that
+// much at once, as the arms do at a clip start after the CMU T-pose) is taken at once: every
+// segment starts afresh from its sample in that frame, the root too.
+TYPED_TEST(SkeletonFilterGate, AWholeBodyJumpIsTakenInItsOwnFrame) {
+  using S = TypeParam;
+  FourSegments body;
+  SkeletonFilter<S, 4> f;
+  ASSERT_EQ(f.configure(&body.model, gated_settings()), Status::kOk);
+  for (int k = 0; k < 200; ++k) f.step(FourSegments::frame<S>(k));
+  ASSERT_EQ(f.reacquisitions(), 0u);
+  for (int k = 200; k < 210; ++k) {
+    const FrameInput<S, 4> in = FourSegments::frame<S>(k, 1, 90);
+    f.step(in);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(f.report(i).status, SampleStatus::kUpdated) << k << " " << i;
+      const Quat<double> sample = in.sensors[i].q_world_sensor.template cast<double>();
+      const double error =
+          angle_between_rad(Quat<double>(f.q_world_segment(i).template cast<double>()), sample);
+      // The jump's own frame is its samples; the constant-velocity state learns the rates anew.
+      EXPECT_LT(error, k == 200 ? 2e-3 : 0.03) << k << " " << i;
+    }
+  }
+  EXPECT_EQ(f.reacquisitions(), 4u);  // one fresh start each
+}
+
+// Two of four samples jumping is not a whole-body jump (fewer than kDiscontinuityMinSegments):
+// segment b's relative sample is an outlier until the re-acquisition's frames have passed; c's
+// relative rotation has not changed and passes its gate.
+TYPED_TEST(SkeletonFilterGate, ATwoSegmentJumpStillWaitsForTheReacquisition) {
+  using S = TypeParam;
+  FourSegments body;
+  const FilterSettings settings = gated_settings();
+  SkeletonFilter<S, 4> f;
+  ASSERT_EQ(f.configure(&body.model, settings), Status::kOk);
+  for (int k = 0; k < 200; ++k) f.step(FourSegments::frame<S>(k));
+  f.step(FourSegments::frame<S>(200, 2, 90));
+  EXPECT_EQ(f.report(0).status, SampleStatus::kUpdated);
+  EXPECT_EQ(f.report(2).status, SampleStatus::kRejectedOutlier);
+  EXPECT_EQ(f.reacquisitions(), 0u);
+  for (int k = 201; k <= 200 + settings.outlier_reacquire_frames; ++k)
+    f.step(FourSegments::frame<S>(k, 2, 90));
+  EXPECT_EQ(f.report(2).status, SampleStatus::kUpdated);
+  EXPECT_EQ(f.reacquisitions(), 1u);
+}
+
+TEST(SkeletonFilter, TheDiscontinuityBoundIsItsDefinition) {
+  const double s = std::sin(M_PI / 4 / 4);  // 45 degrees
+  EXPECT_NEAR(kDiscontinuityQuaternionDistance2, 4 * s * s, 1e-7);
+}
+
 TEST(SkeletonFilter, TheReacquisitionStepBoundIsItsDefinition) {
   const double s = std::sin(kMaxRotationPerStepRad / 4);
   EXPECT_NEAR(kMaxStepQuaternionDistance2, 4 * s * s, 1e-7);
@@ -349,9 +430,12 @@ TEST(SkeletonFilter, WithoutTheGateASpikeIsUsedAsBefore) {
 }
 
 // A gate that passes every sample (the shipped uncertainty 0.005 makes it about 45 degrees wide)
-// changes nothing, bit for bit, on the noisy walk: the gate only ever skips a sample.
+// changes nothing, bit for bit, on the noisy walk without its T-pose frame: the gate only ever
+// skips a sample, or starts the body afresh at a whole-body jump (the T-pose to the capture).
 TEST(SkeletonFilter, AGateThatPassesEverySampleChangesNothing) {
   bvh::Clip noisy = walk();
+  noisy.values.erase(noisy.values.begin(), noisy.values.begin() + noisy.channel_count());
+  noisy.frame_count -= 1;
   edit::add_sensor_noise(&noisy, 1.0, 3);
   edit::ClipFilterOptions off, on;
   off.constraints = on.constraints = true;

@@ -25,6 +25,8 @@ suitkf_add_test(sensor_model_test SOURCES sensor_model_test.cpp LIBS suitkf::sim
 suitkf_add_test(suit_retarget_test SOURCES suit_retarget_test.cpp LIBS suitkf::sim LABELS unit)
 suitkf_add_test(baseline_filters_test SOURCES baseline_filters_test.cpp LIBS suitkf::baselines LABELS unit)
 suitkf_add_test(evaluation_test SOURCES evaluation_test.cpp LIBS suitkf::evaluation LABELS unit)
+suitkf_add_test(leave_one_subject_out_test SOURCES leave_one_subject_out_test.cpp
+                LIBS suitkf::evaluation LABELS unit)
 if(TARGET suitkf::simrun)
   suitkf_add_test(sim_host_test SOURCES sim_host_test.cpp LIBS suitkf::simrun LABELS unit)
   suitkf_add_test(sim_sensor_model_test SOURCES sim_sensor_model_test.cpp LIBS suitkf::simrun

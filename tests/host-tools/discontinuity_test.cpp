@@ -118,7 +118,7 @@ TEST(Discontinuity, ALastingStepIsFollowedWithinFiveFrames) {
     EXPECT_LT(local_error_deg(out, truth, f, j), 2.0 * noise) << "frame " << f;
 }
 
-TEST(Discontinuity, TheClipStartIsFollowedFromItsSixthFrame) {
+TEST(Discontinuity, TheClipStartIsTakenInItsFirstFrame) {
   const bvh::Clip truth = walk();
   bvh::Clip input = truth;
   add_sensor_noise(&input, kNoiseDeg, 6);
@@ -126,14 +126,17 @@ TEST(Discontinuity, TheClipStartIsFollowedFromItsSixthFrame) {
   std::printf("start (RMS over joints, global):");
   for (int f = 0; f <= 12; ++f) std::printf(" %d:%.1f", f, rms_global_deg(out, truth, f));
   std::printf("\n");
-  // Frame 0 is CMU's T-pose, frame 1 the capture: the gate holds frames 1-4, every segment starts
-  // afresh at frame 5, where the forearms and hands are still 8-24 deg off (their relative jumps
-  // passed the gate and are being averaged in); from frame 6 on the pose is within twice the
-  // noise. Issue 16's goal is frame 5: one frame short, said in docs/results.md.
+  // Frame 0 is CMU's T-pose, frame 1 the capture: the arms and most of the body jump 45 degrees
+  // and more at once, a whole-body jump (skeleton_filter.hpp), and every segment starts afresh
+  // from its sample of frame 1 (before issue 16's fix the gate held frames 1-4, and the pose
+  // was within twice the noise from frame 6).
   double noise = 0;
   for (int f = 20; f < truth.frame_count; ++f) noise += rms_global_deg(input, truth, f);
   noise /= truth.frame_count - 20;
-  for (int f = 6; f < 20; ++f) EXPECT_LT(rms_global_deg(out, truth, f), 2.0 * noise) << f;
+  for (int f = 1; f < 20; ++f) EXPECT_LT(rms_global_deg(out, truth, f), 2.0 * noise) << f;
+  for (int f = 1; f < 20; ++f)
+    for (size_t j = 0; j < truth.joints.size(); ++j)
+      EXPECT_LT(global_error_deg(out, truth, f, int(j)), 45.0) << f << " " << truth.joints[j].name;
 }
 
 }  // namespace

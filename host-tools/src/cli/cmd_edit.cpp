@@ -323,12 +323,9 @@ int run_edit(int argc, char** argv) {
       options.constraints && options.joint_overrides.empty() && !(fit_axes && *fit_axes == "off");
   if (!stage || *stage == "output") {
     // On the output, adapted to the clip's own joints: a subject whose knees hinge off the
-    // table's is not dragged onto it (docs/design.md, "Where they act"). Every joint of a clip is
-    // measured, so the ball joints keep their ranges (the worn suit's reason to drop them is its
-    // unsensed spine and neck segments).
+    // table's is not dragged onto it (docs/design.md, "Where they act").
     options.settings.constraint_stage = ConstraintStage::kOnOutput;
-    options.constraint_settings = worn_suit_constraint_settings();
-    options.constraint_settings.ball_joint_ranges = true;
+    options.constraint_settings = edit::output_stage_constraint_settings();
   } else if (*stage != "filter") {
     return usage_error("--constraint-stage takes output or filter");
   }
@@ -356,8 +353,9 @@ int run_edit(int argc, char** argv) {
   std::vector<calibration::AxisFit> fits;
   if (fit) {
     // From the motion being filtered (noise and all), never from a clean truth.
-    fits = edit::fit_clip_joint_axes(input, edit::default_joint_specs(input, options.units));
-    options.joint_overrides = edit::fitted_joints(fits);
+    const edit::ClipConstraintDefaults d = edit::clip_constraint_defaults(input, options.units);
+    fits = d.fits;
+    options.joint_overrides = d.joints;
   }
   // Fitted axes, or a joint file (the subject's own model, as --write-joints saves it): the
   // three-sigma gate of a model that is right.

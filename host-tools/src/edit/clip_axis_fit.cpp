@@ -51,4 +51,21 @@ std::string describe_axis_fits(const bvh::Clip& clip,
   return out;
 }
 
+ConstraintSettings output_stage_constraint_settings() {
+  // Every joint of a clip is measured, so the ball joints keep their ranges (the worn suit's
+  // reason to drop them is its unsensed spine and neck segments).
+  ConstraintSettings c = worn_suit_constraint_settings();
+  c.ball_joint_ranges = true;
+  return c;
+}
+
+ClipConstraintDefaults clip_constraint_defaults(const bvh::Clip& input, const ClipUnits& units) {
+  ClipConstraintDefaults d;
+  d.settings = output_stage_constraint_settings();
+  d.fits = fit_clip_joint_axes(input, default_joint_specs(input, units));
+  d.joints = fitted_joints(d.fits);
+  if (!d.joints.empty()) d.settings.gate = kFittedModelGate;
+  return d;
+}
+
 }  // namespace suitkf::edit

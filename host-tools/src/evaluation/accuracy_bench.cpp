@@ -6,13 +6,20 @@
 #include <map>
 
 #include "filter_grid.hpp"
+#include "held_out_figures.hpp"
 #include "suit_accuracy.hpp"
+#include "suitkf/edit/clip_axis_fit.hpp"
 #include "suitkf/evaluation/accuracy_input.hpp"
+#include "suitkf/evaluation/leave_one_subject_out.hpp"
 
 namespace suitkf::evaluation {
 namespace {
 
-const char* const kClips[] = {"02_01", "02_03", "02_04", "02_05", "02_06", "07_01"};
+// Six subjects: 2 (walk, run, jump, punches, bends), 3, 5, 6, 7 and 8 (data/mocap/README.md).
+const char* const kClips[] = {"02_01", "02_03", "02_04", "02_05", "02_06",
+                              "03_01", "05_01", "06_01", "07_01", "08_02"};
+// --quick: two subjects, so that the held-out choice has another subject to learn from.
+const char* const kQuickClips[] = {"02_01", "07_01"};
 
 std::vector<std::string> joint_names(const bvh::Clip& c) {
   std::vector<std::string> out;
@@ -20,33 +27,51 @@ std::vector<std::string> joint_names(const bvh::Clip& c) {
   return out;
 }
 
-// Every setting over every clip at one noise level, pooled per setting.
+// Every setting over every clip at one noise level, one ClipSums per clip. Every filter gets the
+// whole file (the T-pose frame 0 too); its output is measured from frame 1 on.
 bool run_grid(const std::vector<ClipCase>& clips, const NoiseLevel& noise, uint64_t seed,
-              const std::vector<FilterSetting>& grid, std::vector<AccuracySums>* sums,
+              const std::vector<FilterSetting>& grid, std::vector<ClipSums>* per_clip,
               AccuracySums* truth_sums, std::string* error) {
-  sums->assign(grid.size(), AccuracySums{});
+  per_clip->clear();
   for (size_t c = 0; c < clips.size(); ++c) {
     const ClipCase& cc = clips[c];
     const std::vector<std::string> names = joint_names(cc.truth);
     const std::vector<JointSpec> joints = model_joints(*cc.model);
     const double rate = 1.0 / cc.truth.frame_time_s;
-    const baselines::OrientationTrack noisy = noisy_track(cc.truth, noise.params, seed + c);
-    // Our filter finds foot contacts in its input, as suitkf edit --contact auto does.
-    const edit::ClipContacts contacts =
-        edit::detect_clip_contacts(clip_from_track(cc.truth, noisy, cc.parents), edit::ClipUnits{});
+    const baselines::OrientationTrack noisy = noisy_input(cc.input, noise, seed + c);
+    const metrics::QuatSeq input_local = local_rotations(drop_leading_frames(noisy, 1), cc.parents);
+    // Our filter finds foot contacts in its input, as suitkf edit --contact auto does, and fits
+    // the joints' axes to it.
+    const bvh::Clip input_clip = clip_from_track(cc.input, noisy, cc.parents);
+    const edit::ClipContacts contacts = edit::detect_clip_contacts(input_clip, edit::ClipUnits{});
+    const edit::ClipConstraintDefaults fitted =
+        edit::clip_constraint_defaults(input_clip, edit::ClipUnits{});
+    BodyModel<kMaxSegments> fitted_model;
+    if (edit::body_model_from_clip(cc.truth, edit::ClipUnits{}, &fitted_model, fitted.joints) !=
+        Status::kOk) {
+      *error = cc.name + ": the fitted joints make no valid body model";
+      return false;
+    }
+    const ClipModels models{cc.model.get(), &fitted_model, fitted.settings};
     truth_sums->add(
         measure(cc.truth_local, &cc.truth_local, names, joints, rate, &cc.truth, &cc.contacts));
+    ClipSums sums;
+    sums.clip = cc.name;
+    sums.subject = cc.subject;
+    sums.settings.resize(grid.size());
     for (size_t s = 0; s < grid.size(); ++s) {
       baselines::OrientationTrack out;
-      const Status st = grid[s].make(cc.model.get(), contacts)->run(noisy, &out);
+      const Status st = grid[s].make(models, contacts)->run(noisy, &out);
       if (st != Status::kOk) {
         *error = std::string(family_name(grid[s].family)) + " on " + cc.name + ": " + to_string(st);
         return false;
       }
+      out = drop_leading_frames(out, 1);
       const bvh::Clip out_clip = clip_from_track(cc.truth, out, cc.parents);
-      (*sums)[s].add(measure(local_rotations(out, cc.parents), &cc.truth_local, names, joints, rate,
-                             &out_clip, &cc.contacts));
+      sums.settings[s] = measure(local_rotations(out, cc.parents), &cc.truth_local, names, joints,
+                                 rate, &out_clip, &cc.contacts, &input_local);
     }
+    per_clip->push_back(std::move(sums));
   }
   return true;
 }
@@ -75,9 +100,10 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
               const AccuracySums& truth, NoiseResult* out, SuitPicks* picks) {
   std::map<Family, Curve> curves;
   AccuracyFigures ours{}, smoother{}, unconstrained{}, raw{}, authors{}, shipped{}, gyro{};
-  AccuracyFigures sample_only{}, parent_estimate{}, gyro_unconstrained{};
+  AccuracyFigures sample_only{}, parent_estimate{}, gyro_unconstrained{}, table_in_filter{};
   std::string sample_params, estimate_params, gyro_params;
   std::string ours_params, shipped_params;
+  bool has_gyro = false;
   for (size_t s = 0; s < grid.size(); ++s) {
     const AccuracyFigures f = summarize(sums[s]);
     Curve& c = curves[grid[s].family];
@@ -88,10 +114,11 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
       ours = f, ours_params = grid[s].params;
     if (grid[s].family == Family::kOursShipped) shipped = f, shipped_params = grid[s].params;
     if (grid[s].family == Family::kOursGyro && grid[s].is_default)
-      gyro = f, gyro_params = grid[s].params + ", gyro";
+      gyro = f, gyro_params = grid[s].params + ", gyro", has_gyro = true;
     if (grid[s].family == Family::kOursGyroUnconstrained) gyro_unconstrained = f;
     if (grid[s].family == Family::kOursSmoother && grid[s].is_default) smoother = f;
     if (grid[s].family == Family::kOursUnconstrained) unconstrained = f;
+    if (grid[s].family == Family::kOursTableInFilter) table_in_filter = f;
     if (grid[s].family == Family::kOursSampleOnly) sample_only = f, sample_params = grid[s].params;
     if (grid[s].family == Family::kOursParentEstimate)
       parent_estimate = f, estimate_params = grid[s].params;
@@ -114,8 +141,9 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
       row("One Euro, lowest error on the grid", oe.front.back().params, true, oe.front.back().fig));
   r.push_back(at(sl, ours.jitter_deg_s2, " @ our causal jitter"));
   r.push_back(row("ours, constraints off", ours_params, true, unconstrained));
-  r.push_back(row("ours, causal (from the noise)", ours_params + ", constraints, contact auto",
-                  true, ours));
+  r.push_back(row("ours, causal (from the noise)",
+                  ours_params + ", constraints as suitkf edit, contact auto", true, ours));
+  r.push_back(row(family_name(Family::kOursTableInFilter), ours_params, true, table_in_filter));
   // The reference ablations, each against One Euro at its own jitter.
   const ResultRow oe_sample = at(oe, sample_only.jitter_deg_s2, " @ the no-blend row's jitter");
   r.push_back(oe_sample);
@@ -128,11 +156,17 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   r.push_back(oe_shipped);
   r.push_back(row("ours, causal, shipped defaults", shipped_params, true, shipped));
   // The gyro row: One Euro, SLERP and the Butterworth have no input for a rate.
-  const ResultRow oe_gyro = at(oe, gyro.jitter_deg_s2, " @ our gyro row's jitter");
-  r.push_back(oe_gyro);
-  r.push_back(row("ours, causal, with the sensors' gyro", gyro_params, true, gyro));
-  r.push_back(
-      row(family_name(Family::kOursGyroUnconstrained), gyro_params, true, gyro_unconstrained));
+  ResultRow oe_gyro = row("One Euro @ our gyro row's jitter", "", true, AccuracyFigures{});
+  if (has_gyro) {
+    oe_gyro = at(oe, gyro.jitter_deg_s2, " @ our gyro row's jitter");
+    r.push_back(oe_gyro);
+    r.push_back(row("ours, causal, with the sensors' gyro", gyro_params, true, gyro));
+    r.push_back(
+        row(family_name(Family::kOursGyroUnconstrained), gyro_params, true, gyro_unconstrained));
+  } else {
+    for (double& e : gyro.error_deg) e = std::numeric_limits<double>::quiet_NaN();
+    gyro.jitter_deg_s2 = std::numeric_limits<double>::quiet_NaN();
+  }
   const ResultRow oe_offline = at(oe, smoother.jitter_deg_s2, " @ our smoother's jitter");
   r.push_back(oe_offline);
   r.push_back(at(sl, smoother.jitter_deg_s2, " @ our smoother's jitter"));
@@ -174,8 +208,9 @@ bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string*
   const auto start = std::chrono::steady_clock::now();
   *report = AccuracyReport{};
   std::vector<ClipCase> clips;
-  for (const char* name : kClips) {
-    if (o.quick && std::string(name) != "02_01") continue;
+  std::vector<std::string> names(std::begin(kClips), std::end(kClips));
+  if (o.quick) names.assign(std::begin(kQuickClips), std::end(kQuickClips));
+  for (const std::string& name : names) {
     clips.emplace_back();
     if (!load_clip_case(o.data_dir, name, &clips.back(), error)) return false;
     report->clips.push_back(name);
@@ -185,15 +220,19 @@ bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string*
   std::vector<FilterSetting> suit_grid;
   bool first = true;
   for (const NoiseLevel& noise : default_noise_levels()) {
+    const bool gyro = noise.model == NoiseModel::kSensorGlobal;
     const std::vector<FilterSetting> grid =
-        filter_grid(noise.params.noise_deg, noise.params.gyro_noise_rad_s, o.uncertainty_factor);
+        filter_grid(noise.noise_deg, noise.params.gyro_noise_rad_s, o.uncertainty_factor, gyro);
     if (first) suit_grid = grid;
-    std::vector<AccuracySums> sums;
+    std::vector<ClipSums> per_clip;
     AccuracySums truth;
-    if (!run_grid(clips, noise, o.seed, grid, &sums, &truth, error)) return false;
+    if (!run_grid(clips, noise, o.seed, grid, &per_clip, &truth, error)) return false;
     NoiseResult n;
     n.noise = noise.name;
+    const std::vector<AccuracySums> sums =
+        pool_clips(per_clip, [](const ClipSums&) { return true; });
     assemble(grid, sums, truth, &n, first ? &picks : nullptr);
+    n.held_out = held_out_figures(grid, per_clip, joint_names(clips.front().truth));
     report->noise.push_back(std::move(n));
     first = false;
   }

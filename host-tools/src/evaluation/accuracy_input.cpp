@@ -1,5 +1,9 @@
 #include "suitkf/evaluation/accuracy_input.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include "suitkf/bvh/bvh_pose.hpp"
 #include "suitkf/metrics/clip_rotations.hpp"
 
@@ -20,13 +24,21 @@ Eigen::Vector3d bone_axis(const bvh::Clip& clip, int joint) {
   return Eigen::Vector3d::UnitY();
 }
 
+Eigen::Quaterniond from_quat(const Quat<double>& q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+constexpr double kRad = M_PI / 180.0;
+
 }  // namespace
 
 std::vector<NoiseLevel> default_noise_levels() {
   std::vector<NoiseLevel> out;
   for (double deg : {1.0, 3.0}) {
     NoiseLevel n;
-    n.name = std::to_string(int(deg)) + " deg + spikes";
+    n.name = "sensor " + std::to_string(int(deg)) + " deg + spikes";
+    n.model = NoiseModel::kSensorGlobal;
+    n.noise_deg = deg;
     n.params.noise_deg = deg;
     n.params.spike_rate_hz = 0.1;
     n.params.spike_deg = 25.0;
@@ -35,7 +47,26 @@ std::vector<NoiseLevel> default_noise_levels() {
     n.params.gyro = true;
     out.push_back(n);
   }
+  for (double deg : {1.0, 3.0}) {
+    NoiseLevel n;
+    n.name = "joint " + std::to_string(int(deg)) + " deg + spikes";
+    n.model = NoiseModel::kJointLocal;
+    n.noise_deg = deg;
+    n.joint.noise_deg = deg;
+    out.push_back(n);
+  }
   return out;
+}
+
+int cmu_subject(const std::string& name) {
+  const size_t cut = name.find('_');
+  if (cut == 0 || cut == std::string::npos || cut > 3) return -1;
+  int subject = 0;
+  for (size_t i = 0; i < cut; ++i) {
+    if (name[i] < '0' || name[i] > '9') return -1;
+    subject = subject * 10 + (name[i] - '0');
+  }
+  return subject;
 }
 
 bool load_clip_case(const std::string& data_dir, const std::string& name, ClipCase* out,
@@ -50,10 +81,13 @@ bool load_clip_case(const std::string& data_dir, const std::string& name, ClipCa
     *error = name + ".bvh: too short or no frame time";
     return false;
   }
-  // Frame 0 of the CMU conversions is an artificial T-pose one frame away from the capture.
+  // Frame 0 of the CMU conversions is an artificial T-pose one frame away from the capture: the
+  // filters get it, the truth starts after it.
+  out->input = clip;
   clip.values.erase(clip.values.begin(), clip.values.begin() + clip.channel_count());
   clip.frame_count -= 1;
   out->name = name;
+  out->subject = cmu_subject(name);
   out->model = std::make_unique<BodyModel<kMaxSegments>>();
   if (edit::body_model_from_clip(clip, edit::ClipUnits{}, out->model.get()) != Status::kOk) {
     *error = name + ".bvh: not a skeleton the estimator holds";
@@ -102,6 +136,57 @@ baselines::OrientationTrack noisy_track(const bvh::Clip& clip, const sim::Sensor
     }
   }
   return t;
+}
+
+baselines::OrientationTrack joint_noise_track(const bvh::Clip& clip, const JointNoiseParams& p,
+                                              uint64_t seed) {
+  baselines::OrientationTrack t = truth_track(clip);
+  const metrics::QuatSeq local = metrics::clip_local_rotations(clip);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> white(0.0, p.noise_deg * kRad), axis(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const int n = t.segment_count;
+  for (int f = 0; f < clip.frame_count; ++f) {
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d w(white(rng), white(rng), white(rng));
+      Eigen::Quaterniond noise =
+          w.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized()))
+                       : Eigen::Quaterniond::Identity();
+      if (uniform(rng) < p.spike_probability) {
+        Eigen::Vector3d a(axis(rng), axis(rng), axis(rng));
+        if (a.norm() < 1e-9) a = Eigen::Vector3d::UnitX();
+        noise = Eigen::Quaterniond(Eigen::AngleAxisd(p.spike_deg * kRad, a.normalized())) * noise;
+      }
+      const Eigen::Quaterniond q_local = from_quat(local[size_t(f) * n + j]) * noise;
+      const int parent = clip.joints[j].parent;
+      // BVH lists a parent before its children, so its noisy orientation is already composed.
+      const Eigen::Quaterniond q_world =
+          parent < 0 ? q_local : from_quat(t.at(f, parent)) * q_local;
+      t.at(f, j) = to_quat(q_world.normalized());
+    }
+  }
+  return t;
+}
+
+baselines::OrientationTrack noisy_input(const bvh::Clip& clip, const NoiseLevel& noise,
+                                        uint64_t seed) {
+  return noise.model == NoiseModel::kJointLocal ? joint_noise_track(clip, noise.joint, seed)
+                                                : noisy_track(clip, noise.params, seed);
+}
+
+baselines::OrientationTrack drop_leading_frames(const baselines::OrientationTrack& t, int frames) {
+  baselines::OrientationTrack out = t;
+  const int drop = std::min(frames, t.frame_count());
+  const auto cut = [&](auto& v, size_t per_frame) {
+    if (v.empty()) return;
+    v.erase(v.begin(), v.begin() + long(size_t(drop) * per_frame));
+  };
+  const size_t n = size_t(t.segment_count);
+  cut(out.q_world, n);
+  cut(out.present, n);
+  cut(out.rate_rad_s, n);
+  cut(out.root_position_m, 1);
+  return out;
 }
 
 metrics::QuatSeq local_rotations(const baselines::OrientationTrack& t,

@@ -1,5 +1,6 @@
 #include "suitkf/evaluation/accuracy_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -56,17 +57,44 @@ void AccuracySums::add(const AccuracySums& o) {
   range_violations += o.range_violations, joint_frames += o.joint_frames;
   skate_sum += o.skate_sum, skate_clips += o.skate_clips;
   for (size_t k = 0; k < xcov.size() && k < o.xcov.size(); ++k) xcov[k] += o.xcov[k];
+  if (sq_joint.size() < o.sq_joint.size()) {
+    sq_joint.resize(o.sq_joint.size(), 0.0);
+    n_joint.resize(o.sq_joint.size(), 0.0);
+  }
+  for (size_t j = 0; j < o.sq_joint.size(); ++j)
+    sq_joint[j] += o.sq_joint[j], n_joint[j] += o.n_joint[j];
+  if (o.has_input) {
+    worst_where_input_ok_rad = std::max(worst_where_input_ok_rad, o.worst_where_input_ok_rad);
+    start_recovery_frames = std::max(start_recovery_frames, o.start_recovery_frames);
+    has_input = true;
+  }
+}
+
+int recovery_frame(const std::vector<double>& e, double bound) {
+  const int frames = int(e.size());
+  int run = 0;  // frames in a row within the bound, ending at f
+  for (int f = 0; f < frames; ++f) {
+    run = e[size_t(f)] <= bound ? run + 1 : 0;
+    if (run == kRecoveryWindow) return f - kRecoveryWindow + 1;
+  }
+  return frames;
 }
 
 AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* truth,
                      const std::vector<std::string>& names, const std::vector<JointSpec>& joints,
                      double rate_hz, const bvh::Clip* out_clip,
-                     const std::vector<metrics::FootContacts>* contacts) {
+                     const std::vector<metrics::FootContacts>* contacts,
+                     const metrics::QuatSeq* input) {
   AccuracySums s;
   const int n = int(names.size());
   if (n == 0) return s;
   const size_t frames = local.size() / size_t(n);
   if (truth != nullptr && truth->size() == local.size()) {
+    s.sq_joint.assign(size_t(n), 0.0);
+    s.n_joint.assign(size_t(n), 0.0);
+    const bool with_input = input != nullptr && input->size() == local.size();
+    std::vector<double> frame_sq(frames, 0.0);
+    double input_sq = 0;
     for (size_t f = 0; f < frames; ++f)
       for (int j = 0; j < n; ++j) {
         const double e = angle_between_rad(local[f * n + j], (*truth)[f * n + j]);
@@ -74,7 +102,22 @@ AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* trut
           s.sq_error[g] += e * e;
           s.n_error[g] += 1;
         }
+        s.sq_joint[size_t(j)] += e * e;
+        s.n_joint[size_t(j)] += 1;
+        frame_sq[f] += e * e;
+        if (!with_input) continue;
+        const double e_in = angle_between_rad((*input)[f * n + j], (*truth)[f * n + j]);
+        input_sq += e_in * e_in;
+        if (e_in * kDeg < kInputOkDeg)
+          s.worst_where_input_ok_rad = std::max(s.worst_where_input_ok_rad, e);
       }
+    if (with_input && frames > 0) {
+      std::vector<double> frame_rms(frames);
+      for (size_t f = 0; f < frames; ++f) frame_rms[f] = std::sqrt(frame_sq[f] / n);
+      const double noise = std::sqrt(input_sq / (double(frames) * n));
+      s.start_recovery_frames = recovery_frame(frame_rms, kRecoveryFactor * noise);
+      s.has_input = true;
+    }
     const std::vector<Vec3<double>> a = joint_rates(*truth, n), b = joint_rates(local, n);
     const long steps = long(frames) - 1;
     for (int k = kMinLag; k <= kMaxLag; ++k) {
@@ -126,6 +169,13 @@ AccuracyFigures summarize(const AccuracySums& s) {
   f.dof_deg = s.n_dof > 0 ? std::sqrt(s.sq_dof / s.n_dof) : nan;
   f.range_violation_pct = s.joint_frames > 0 ? 100.0 * s.range_violations / s.joint_frames : nan;
   f.skate_m_s = s.skate_clips > 0 ? s.skate_sum / s.skate_clips : nan;
+  for (size_t j = 0; j < s.sq_joint.size(); ++j) {
+    if (!(s.n_joint[j] > 0)) continue;
+    const double e = std::sqrt(s.sq_joint[j] / s.n_joint[j]) * kDeg;
+    if (f.worst_joint < 0 || e > f.worst_joint_deg) f.worst_joint = int(j), f.worst_joint_deg = e;
+  }
+  f.worst_where_input_ok_deg = s.has_input ? s.worst_where_input_ok_rad * kDeg : nan;
+  f.start_recovery_frames = s.has_input ? s.start_recovery_frames : nan;
   return f;
 }
 

@@ -56,13 +56,92 @@ void cross(double x, double y, plot::Series* s) {
   s->y.insert(s->y.end(), {y, y, NAN, y - dy, y + dy, NAN});
 }
 
+std::string pct(const HeldOutFigure& h) {
+  if (!h.available) return "-";
+  if (!h.baseline_available) return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.1f%%", -h.gain_pct);
+  return buf;
+}
+
+std::string deg(const HeldOutFigure& h, double v) {
+  if (!h.available || !std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string baseline_deg(const HeldOutFigure& h) {
+  return h.baseline_available ? deg(h, h.baseline.error_deg[kAll]) : "-";
+}
+
+void held_out_row(const HeldOutClip& c, std::FILE* out) {
+  std::fprintf(out, "%-9s %7.3f %7s %7s %8s %7s %7s %8s %7s %8s %-16s %6.0f %7.1f\n",
+               c.clip.c_str(), c.input.error_deg[kAll],
+               deg(c.causal, c.causal.ours.error_deg[kAll]).c_str(), baseline_deg(c.causal).c_str(),
+               pct(c.causal).c_str(), deg(c.smoother, c.smoother.ours.error_deg[kAll]).c_str(),
+               baseline_deg(c.smoother).c_str(), pct(c.smoother).c_str(),
+               deg(c.gyro, c.gyro.ours.error_deg[kAll]).c_str(), pct(c.gyro).c_str(),
+               (c.worst_joint + " " + deg(c.causal, c.causal.ours.worst_joint_deg)).c_str(),
+               c.causal.ours.start_recovery_frames, c.causal.ours.worst_where_input_ok_deg);
+}
+
+void print_held_out(const NoiseResult& n, std::FILE* out) {
+  const HeldOutResult& h = n.held_out;
+  std::fprintf(out,
+               "\n-- leave-one-subject-out, %s: ours' setting chosen on the other subjects' clips "
+               "(error in deg; +/-: ours above/below the baseline at ours' jitter on this clip)\n",
+               n.noise.c_str());
+  std::fprintf(out, "%-9s %7s %7s %7s %8s %7s %7s %8s %7s %8s %-16s %6s %7s\n", "clip", "input",
+               "causal", "1Euro", "vs 1Euro", "RTS", "Butter", "vs Butt", "gyro", "vs 1Euro",
+               "worst joint", "start", "max|ok");
+  for (const HeldOutClip& c : h.clips) held_out_row(c, out);
+  held_out_row(h.pooled, out);
+  const int n_clips = int(h.clips.size());
+  std::fprintf(out,
+               "goals on %d clips: causal >= 30%% below One Euro %d (%s), never worse than the "
+               "input %d (%s); RTS >= 30%% below the Butterworth %d (%s); clip start within %d "
+               "frames %d (%s); no frame > 45 deg where the input is within 5 %d (%s)\n",
+               n_clips, h.causal_goal, met(h.causal_goal == n_clips), h.not_worse_than_input,
+               met(h.not_worse_than_input == n_clips), h.smoother_goal,
+               met(h.smoother_goal == n_clips), 5, h.start_goal, met(h.start_goal == n_clips),
+               h.no_45, met(h.no_45 == n_clips));
+  std::fprintf(out, "chosen (causal): %s\nchosen (RTS): %s\n", h.pooled.causal.params.c_str(),
+               h.pooled.smoother.params.c_str());
+  if (h.pooled.gyro.available)
+    std::fprintf(out, "chosen (gyro): %s\n", h.pooled.gyro.params.c_str());
+}
+
+std::string held_out_json(const HeldOutFigure& h) {
+  const auto q = [](const std::string& text) { return json::json_string(text); };
+  if (!h.available) return "null";
+  std::string s =
+      "{\"params\": " + q(h.params) + ", \"error_deg\": " + num(h.ours.error_deg[kAll], 4) +
+      ", \"jitter_deg_s2\": " + num(h.ours.jitter_deg_s2, 1) + ", \"baseline_error_deg\": " +
+      (h.baseline_available ? num(h.baseline.error_deg[kAll], 4) : "null") +
+      ", \"gain_pct\": " + num(h.gain_pct, 2) +
+      ", \"start_recovery_frames\": " + num(h.ours.start_recovery_frames, 0) +
+      ", \"worst_where_input_ok_deg\": " + num(h.ours.worst_where_input_ok_deg, 3) +
+      ", \"worst_joint_deg\": " + num(h.ours.worst_joint_deg, 3) + "}";
+  return s;
+}
+
+std::string held_out_clip_json(const HeldOutClip& c) {
+  const auto q = [](const std::string& text) { return json::json_string(text); };
+  return "{\"clip\": " + q(c.clip) + ", \"subject\": " + std::to_string(c.subject) +
+         ", \"input_error_deg\": " + num(c.input.error_deg[kAll], 4) +
+         ", \"worst_joint\": " + q(c.worst_joint) + ", \"causal\": " + held_out_json(c.causal) +
+         ", \"smoother\": " + held_out_json(c.smoother) + ", \"gyro\": " + held_out_json(c.gyro) +
+         "}";
+}
+
 }  // namespace
 
 void print_accuracy_text(const AccuracyReport& r, std::FILE* out) {
   std::fprintf(out, "accuracy on %zu CMU clip(s), %d frames at 120 Hz; joint angles vs the clip\n",
                r.clips.size(), r.frames);
   for (const NoiseResult& n : r.noise) {
-    std::fprintf(out, "\n== sensor noise %s (our jitter: causal %.0f, smoother %.0f deg/s^2)\n",
+    std::fprintf(out, "\n== noise: %s (our jitter: causal %.0f, smoother %.0f deg/s^2)\n",
                  n.noise.c_str(), n.causal_jitter, n.smoother_jitter);
     std::fprintf(out, "%-48s %7s %7s %7s %7s %9s %6s %7s %7s %7s\n", "filter", "err deg", "legs",
                  "arms", "spine", "jitter", "lag", "DOF deg", "range%", "skate");
@@ -93,6 +172,7 @@ void print_accuracy_text(const AccuracyReport& r, std::FILE* out) {
                  "parent's estimate (the paper) %s at its\n",
                  below(n.sample_only_vs_one_euro_pct).c_str(),
                  below(n.parent_estimate_vs_one_euro_pct).c_str());
+    print_held_out(n, out);
   }
   std::fprintf(out, "\n== real 16-IMU suit recording, %d frames at 100 Hz (no ground truth)\n",
                r.suit_frames);
@@ -145,7 +225,17 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
                    num(f.dof_deg, 4).c_str(), num(f.range_violation_pct, 4).c_str(),
                    num(f.skate_m_s, 4).c_str());
     }
-    std::fprintf(out, "], \"grids\": [");
+    std::fprintf(out, "], \"held_out\": {\"clips\": [");
+    for (size_t i = 0; i < n.held_out.clips.size(); ++i)
+      std::fprintf(out, "%s%s", i ? ", " : "", held_out_clip_json(n.held_out.clips[i]).c_str());
+    const HeldOutResult& h = n.held_out;
+    std::fprintf(out,
+                 "], \"pooled\": %s, \"goals\": {\"clips\": %zu, \"causal_30_pct\": %d, "
+                 "\"not_worse_than_input\": %d, \"smoother_30_pct\": %d, \"start_5_frames\": %d, "
+                 "\"no_45_deg\": %d}}",
+                 held_out_clip_json(h.pooled).c_str(), h.clips.size(), h.causal_goal,
+                 h.not_worse_than_input, h.smoother_goal, h.start_goal, h.no_45);
+    std::fprintf(out, ", \"grids\": [");
     for (size_t c = 0; c < n.curves.size(); ++c) {
       std::fprintf(out, "%s{\"filter\": %s, \"points\": [", c ? ", " : "",
                    q(n.curves[c].filter).c_str());
@@ -175,7 +265,7 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
 std::vector<plot::Plot> accuracy_plots(const AccuracyReport& r) {
   std::vector<plot::Plot> plots;
   for (const NoiseResult& n : r.noise) {
-    plot::Plot p{"Joint-angle error against jitter, sensor noise " + n.noise + " (" +
+    plot::Plot p{"Joint-angle error against jitter, noise: " + n.noise + " (" +
                      std::to_string(r.clips.size()) + " CMU clips)",
                  "log10 jitter, RMS angular acceleration (deg/s^2)",
                  "RMS joint-angle error (deg)",

@@ -5,6 +5,7 @@
 #include "suitkf/baselines/butterworth.hpp"
 #include "suitkf/baselines/one_euro.hpp"
 #include "suitkf/baselines/slerp_smoother.hpp"
+#include "suitkf/edit/clip_axis_fit.hpp"
 
 namespace suitkf::evaluation {
 namespace {
@@ -22,6 +23,23 @@ std::string fmt(const char* f, double a, double b = 0) {
   return buf;
 }
 
+// The constraints a row of ours runs with: none (and no contacts), suitkf edit's default (on
+// the output, the joints fitted to the input), or the paper's pseudo-measurements in the filter on
+// the tables' axes (the ablation of what the bench ran before issue 16).
+enum class Constraints { kOff, kEditDefault, kTableInFilter };
+
+Constraints constraints_of(Family f) {
+  switch (f) {
+    case Family::kOursUnconstrained:
+    case Family::kOursGyroUnconstrained:
+      return Constraints::kOff;
+    case Family::kOursTableInFilter:
+      return Constraints::kTableInFilter;
+    default:
+      return Constraints::kEditDefault;
+  }
+}
+
 FilterSetting ours(Family family, const FilterSettings& settings, const std::string& params,
                    bool is_default, float contact_uncertainty_m2 = kNoisyContactUncertaintyM2) {
   baselines::KalmanVariant v;
@@ -29,17 +47,21 @@ FilterSetting ours(Family family, const FilterSettings& settings, const std::str
   v.settings = settings;
   // As suitkf edit: the root position variance follows the uncertainty, 0.01 m^2 per unit.
   v.settings.position_uncertainty_m2 = settings.measurement_uncertainty * 0.01f;
-  const bool unconstrained =
-      family == Family::kOursUnconstrained || family == Family::kOursGyroUnconstrained;
-  v.constraints = !unconstrained;
+  const Constraints mode = constraints_of(family);
+  v.constraints = mode != Constraints::kOff;
   v.smoother = family == Family::kOursSmoother;
   v.gyro = family == Family::kOursGyro || family == Family::kOursGyroUnconstrained;
-  const bool contacts = !unconstrained;
+  if (mode == Constraints::kEditDefault) v.settings.constraint_stage = ConstraintStage::kOnOutput;
+  if (mode == Constraints::kTableInFilter) v.settings.constraint_stage = ConstraintStage::kInFilter;
+  const bool contacts = mode != Constraints::kOff;
   FilterSetting s{family, params, is_default, nullptr};
-  s.make = [v, contacts](const BodyModel<kMaxSegments>* model, const edit::ClipContacts& c) {
+  s.make = [v, contacts, mode](const ClipModels& models, const edit::ClipContacts& c) {
     baselines::KalmanVariant with = v;
     if (contacts) with.contacts = c;
-    return std::make_unique<baselines::KalmanFilter>(model, with, "ours");
+    const bool fitted = mode == Constraints::kEditDefault && models.fitted != nullptr;
+    if (fitted) with.constraint_settings = models.fitted_settings;
+    return std::make_unique<baselines::KalmanFilter>(fitted ? models.fitted : models.table, with,
+                                                     "ours");
   };
   return s;
 }
@@ -85,6 +107,8 @@ const char* family_name(Family f) {
       return "ours, parent's sample, no blend";
     case Family::kOursParentEstimate:
       return "ours, parent's estimate (the paper)";
+    case Family::kOursTableInFilter:
+      return "ours, constraints in the filter, tables' axes";
   }
   return "?";
 }
@@ -95,26 +119,31 @@ FilterSetting shipped_setting(Family family) {
 }
 
 std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s,
-                                       float uncertainty_factor) {
+                                       float uncertainty_factor, bool with_gyro) {
   std::vector<FilterSetting> g;
-  g.push_back({Family::kRaw, "-", false,
-               [](auto*, const auto&) { return std::make_unique<baselines::RawInput>(); }});
+  g.push_back({Family::kRaw, "-", false, [](const ClipModels&, const auto&) {
+                 return std::make_unique<baselines::RawInput>();
+               }});
   // The paper's starting point: beta 0, min cutoff 1 Hz, derivative cutoff 1 Hz.
-  g.push_back({Family::kOneEuroAuthors, "min_cutoff 1 Hz, beta 0", false, [](auto*, const auto&) {
+  g.push_back({Family::kOneEuroAuthors, "min_cutoff 1 Hz, beta 0", false,
+               [](const ClipModels&, const auto&) {
                  return std::make_unique<baselines::OneEuroFilter>(baselines::OneEuroParams{});
                }});
   for (double fc : {0.03, 0.05, 0.1, 0.2, 0.35, 0.5, 1.0, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0})
     for (double beta : {0.0, 0.1, 0.3, 1.0, 3.0}) {
       const baselines::OneEuroParams p{fc, beta, 1.0};
-      g.push_back(
-          {Family::kOneEuro, fmt("min_cutoff %g Hz, beta %g", fc, beta), false,
-           [p](auto*, const auto&) { return std::make_unique<baselines::OneEuroFilter>(p); }});
+      g.push_back({Family::kOneEuro, fmt("min_cutoff %g Hz, beta %g", fc, beta), false,
+                   [p](const ClipModels&, const auto&) {
+                     return std::make_unique<baselines::OneEuroFilter>(p);
+                   }});
     }
   for (double a : {0.004, 0.007, 0.012, 0.02, 0.04, 0.06, 0.1, 0.15, 0.2, 0.3, 0.45, 0.65, 0.85})
-    g.push_back({Family::kSlerp, fmt("alpha %g", a), false,
-                 [a](auto*, const auto&) { return std::make_unique<baselines::SlerpFilter>(a); }});
+    g.push_back({Family::kSlerp, fmt("alpha %g", a), false, [a](const ClipModels&, const auto&) {
+                   return std::make_unique<baselines::SlerpFilter>(a);
+                 }});
   for (double fc : {0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 11.0, 15.0, 20.0, 30.0})
-    g.push_back({Family::kButterworth, fmt("cutoff %g Hz", fc), false, [fc](auto*, const auto&) {
+    g.push_back({Family::kButterworth, fmt("cutoff %g Hz", fc), false,
+                 [fc](const ClipModels&, const auto&) {
                    return std::make_unique<baselines::ButterworthFilter>(fc);
                  }});
   // Ours from the sensors' stated noise, the same rule at every noise level.
@@ -140,6 +169,7 @@ std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s
     s.measurement_uncertainty *= k;
     g.push_back(ours(Family::kOurs, s, describe(s), false));
   }
+  g.push_back(ours(Family::kOursTableInFilter, derived, d, true));
   g.push_back(shipped_setting(Family::kOursShipped));
   // With the gyro the parent's estimate is far better than its sample: the gyro row takes the
   // relative measurement against the estimate (with the sample: 2.633 degrees at 3 degrees of
@@ -148,9 +178,17 @@ std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s
   // docs/results.md).
   FilterSettings gyro = derived;
   gyro.parent_sample_reference = false;
-  g.push_back(ours(Family::kOursGyro, gyro, "from the noise: " + describe(gyro), true));
-  g.push_back(
-      ours(Family::kOursGyroUnconstrained, gyro, "from the noise: " + describe(gyro), true));
+  if (with_gyro) {
+    g.push_back(ours(Family::kOursGyro, gyro, "from the noise: " + describe(gyro), true));
+    g.push_back(
+        ours(Family::kOursGyroUnconstrained, gyro, "from the noise: " + describe(gyro), true));
+    // The candidates of the held-out choice (held_out_figures.hpp).
+    for (float k : {0.3f, 3.0f}) {
+      FilterSettings s = gyro;
+      s.measurement_uncertainty *= k;
+      g.push_back(ours(Family::kOursGyro, s, describe(s), false));
+    }
+  }
   g.push_back(ours(Family::kOursSmoother, derived, d, true));
   for (float k : {0.3f, 3.0f}) {
     FilterSettings s = derived;

@@ -16,6 +16,10 @@ AccuracyFigures lerp(const AccuracyFigures& a, const AccuracyFigures& b, double 
   f.dof_deg = lerp(a.dof_deg, b.dof_deg, t);
   f.range_violation_pct = lerp(a.range_violation_pct, b.range_violation_pct, t);
   f.skate_m_s = lerp(a.skate_m_s, b.skate_m_s, t);
+  f.worst_joint = a.worst_joint == b.worst_joint ? a.worst_joint : -1;
+  f.worst_joint_deg = lerp(a.worst_joint_deg, b.worst_joint_deg, t);
+  f.worst_where_input_ok_deg = lerp(a.worst_where_input_ok_deg, b.worst_where_input_ok_deg, t);
+  f.start_recovery_frames = lerp(a.start_recovery_frames, b.start_recovery_frames, t);
   return f;
 }
 

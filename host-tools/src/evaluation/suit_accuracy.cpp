@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "suitkf/edit/clip_axis_fit.hpp"
 #include "suitkf/estimator/topologies/suit23.hpp"
 #include "suitkf/estimator/topologies/suit23_joints.hpp"
 #include "suitkf/evaluation/accuracy_input.hpp"
@@ -83,7 +84,9 @@ bool run_suit_accuracy(const std::string& data_dir, const std::vector<FilterSett
   filters.emplace_back("Butterworth filtfilt (CMU 1 deg pick)", picks.butterworth);
   rows->clear();
   for (const auto& [label, setting] : filters) {
-    const auto filter = setting.make(model.get(), edit::ClipContacts{});
+    const auto filter =
+        setting.make(ClipModels{model.get(), model.get(), edit::output_stage_constraint_settings()},
+                     edit::ClipContacts{});
     baselines::OrientationTrack out;
     const auto t0 = std::chrono::steady_clock::now();
     const Status st = filter->run(in, &out);

@@ -130,6 +130,18 @@ constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings b
 // the fixed-point image's arithmetic (skeleton_filter_test checks it against its definition).
 constexpr float kMaxStepQuaternionDistance2 = 0.24483487621f;
 
+// A discontinuity of the whole body (a clip start, a cut, a suit switched on in another pose):
+// with the outlier gate on, a frame in which at least kDiscontinuityMinSegments sensed segments,
+// and at least a kDiscontinuityShare of them, have samples more than kDiscontinuityJumpRad
+// (45 degrees) from their last output. Sensor spikes are independent per sensor, so they never
+// make one; every segment with a sample in such a frame starts afresh from it at once, instead
+// of a failing one after outlier_reacquire_frames (issue 16: a clip start held the arms in the
+// T-pose for 4 frames, 90 degrees off). |q1 - q2|^2 of unit quaternions 45 degrees apart,
+// 4 sin^2(pi / 16).
+constexpr float kDiscontinuityQuaternionDistance2 = 0.15224093498f;
+constexpr int kDiscontinuityMinSegments = 3;
+constexpr int kDiscontinuityShare = 4;  // a quarter
+
 enum SampleFlags : uint8_t { kHasOrientation = 1u << 0, kHasRate = 1u << 1 };
 
 template <class S>
@@ -250,6 +262,7 @@ class SkeletonFilter {
     // The global orientations of the filter states (the references of the children's relative
     // measurements); the published ones (q_world_) differ where the constraints act on the output.
     Quat<S> state_world[N];
+    discontinuity_ = gate_on_ && whole_body_jump(in);
     for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled, state_world);
     step_translation(in);
   }
@@ -490,9 +503,14 @@ class SkeletonFilter {
         r += parent_uncertainty;
       }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
-      const Gate gate =
-          report.initialized ? gate_check(i, f, z, q_world_segment, r, report) : kPass;
-      const bool fresh_start = !report.initialized || gate == kReacquire;
+      if (discontinuity_) failing_run_[i] = 0;
+      const Gate gate = report.initialized && !discontinuity_
+                            ? gate_check(i, f, z, q_world_segment, r, report)
+                            : kPass;
+      // In a whole-body jump every sampled segment starts afresh, those its gate passed too: a
+      // gyro sample cannot be trusted across a jump no motion makes, and a segment inside its
+      // gate would otherwise lag its sample by its gain.
+      const bool fresh_start = !report.initialized || gate == kReacquire || discontinuity_;
       if (sampled != nullptr) {
         sampled->q_world = q_world_segment;
         if (blend_) {
@@ -593,6 +611,30 @@ class SkeletonFilter {
     return kReject;
   }
 
+  // Whether this frame's samples are a discontinuity of the whole body (the constants above):
+  // each sensed, started segment's sample against its last published global orientation, about
+  // 15 operations each. The samples are not normalised: the norm check allows 5 %, far inside
+  // the 45-degree test.
+  bool whole_body_jump(const FrameInput<S, N>& in) const {
+    static constexpr S kJump2 = S(kDiscontinuityQuaternionDistance2);
+    int sensed = 0, jumped = 0;
+    for (int i = 0; i < count(); ++i) {
+      const SensorSample<S>& sample = in.sensors[i];
+      if (!model_->segments[i].has_sensor || !reports_[i].initialized ||
+          !(sample.flags & kHasOrientation))
+        continue;
+      bool finite = true;
+      for (int k = 0; k < 4; ++k) finite = finite && math::isfinite(sample.q_world_sensor[k]);
+      if (!finite) continue;
+      const Quat<S> q = mounted_identity_[i]
+                            ? sample.q_world_sensor
+                            : multiply(sample.q_world_sensor, q_sensor_segment_[i]);
+      ++sensed;
+      if ((nearest_sign(q, q_world_[i]) - q_world_[i]).squaredNorm() > kJump2) ++jumped;
+    }
+    return jumped >= kDiscontinuityMinSegments && jumped * kDiscontinuityShare >= sensed;
+  }
+
   SampleStatus check(const Segment& seg, const SensorSample<S>& sample) const {
     if (!seg.has_sensor) return SampleStatus::kNoSensor;
     if (!(sample.flags & kHasOrientation)) return SampleStatus::kStale;
@@ -622,6 +664,7 @@ class SkeletonFilter {
   uint16_t reacquire_frames_ = 0;
   // |q1 - q2|^2 of two unit quaternions kMaxRotationPerStepRad apart: 4 sin^2(angle / 4).
   S max_step2_ = S(0);
+  bool discontinuity_ = false;    // this frame is a whole-body jump (whole_body_jump)
   uint16_t failing_run_[N] = {};  // failing samples in a row, each following the one before
   Quat<S> last_failing_[N];
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most

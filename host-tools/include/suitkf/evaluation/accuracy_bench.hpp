@@ -15,7 +15,7 @@ namespace suitkf::evaluation {
 
 struct AccuracyOptions {
   std::string data_dir;
-  bool quick = false;  // one clip (the walk 02_01), the same grids
+  bool quick = false;  // two clips of two subjects (the walks 02_01, 07_01), the same grids
   uint64_t seed = 1;
   // Ours' uncertainty is this many times the sensor's variance (kNoiseUncertaintyFactor by
   // default), at every noise level: the scan in docs/results.md.
@@ -37,8 +37,38 @@ struct Curve {
   std::vector<GridPoint> points, front;
 };
 
+// One of ours' families on held-out clips: the setting chosen on the other subjects' clips, and
+// the baseline (the tuned One Euro for a causal row, the Butterworth for the smoother) read off
+// its front on the same clips at ours' jitter.
+struct HeldOutFigure {
+  bool available = false;  // false: no setting could be chosen (or the family is absent)
+  std::string params;      // the chosen setting (the pooled row: one per subject)
+  AccuracyFigures ours, baseline;
+  bool baseline_available = false;  // false: ours' jitter lies below the baseline's grid
+  double gain_pct = 0;              // ours' error below the baseline's
+};
+
+struct HeldOutClip {
+  std::string clip;  // "all clips" for the pooled row
+  int subject = -1;
+  AccuracyFigures input;
+  HeldOutFigure causal, smoother, gyro;
+  std::string worst_joint;  // of the causal row
+};
+
+// Issue 16's protocol at one noise level: every clip with settings chosen without its subject.
+struct HeldOutResult {
+  std::vector<HeldOutClip> clips;
+  HeldOutClip pooled;
+  // Clips meeting each goal, of clips.size(): causal and smoother 30 % below their baselines,
+  // causal not worse than the input, the clip start over within 5 frames, no 45-degree frame
+  // where the input is within 5 degrees.
+  int causal_goal = 0, smoother_goal = 0, not_worse_than_input = 0, start_goal = 0, no_45 = 0;
+};
+
 struct NoiseResult {
   std::string noise;
+  HeldOutResult held_out;
   // Ours set from the sensors' noise (the equal-jitter reference), with their gyro, and with
   // the shipped defaults (uncertainty 0.005, no gate).
   double causal_jitter = 0, smoother_jitter = 0, gyro_jitter = 0, shipped_jitter = 0;

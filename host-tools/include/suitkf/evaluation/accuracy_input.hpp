@@ -17,23 +17,47 @@
 
 namespace suitkf::evaluation {
 
-struct NoiseLevel {
-  std::string name;
-  sim::SensorModelParams params;
+// Where the noise enters: on each sensor's global orientation (an IMU suit), or on each joint's
+// parent-relative rotation (optical capture solved onto a skeleton: an error at the hip moves
+// everything below it).
+enum class NoiseModel { kSensorGlobal, kJointLocal };
+
+// The joint model's noise: white per axis, and now and then a spike of a fixed size about a
+// random axis.
+struct JointNoiseParams {
+  double noise_deg = 1.0;
+  double spike_probability = 0.01;  // per joint and frame
+  double spike_deg = 20.0;
 };
 
-// White noise of 1 and 3 degrees per axis, each with occasional 25-degree spikes (one every
-// 10 s per sensor), 14-bit quantisation; sensors mounted in the segments' axes.
+struct NoiseLevel {
+  std::string name;
+  NoiseModel model = NoiseModel::kSensorGlobal;
+  double noise_deg = 1.0;         // what a user would state, for ours' noise-derived setting
+  sim::SensorModelParams params;  // kSensorGlobal
+  JointNoiseParams joint;         // kJointLocal
+};
+
+// Both models at 1 and 3 degrees per axis. The sensors': occasional 25-degree spikes (one every
+// 10 s per sensor), 14-bit quantisation, sensors mounted in the segments' axes, with gyros. The
+// joints': 1 % of joint-frames with a 20-degree spike, no gyro (issue 16's optical noise).
 std::vector<NoiseLevel> default_noise_levels();
 
 struct ClipCase {
   std::string name;
+  int subject = 0;  // CMU's subject number, the name's first part ("02_01": 2)
+  // The whole file as the filters get it, the converter's T-pose frame 0 included: a clip start
+  // is a discontinuity every filter must get over. Measured from frame 1 on (the truth).
+  bvh::Clip input;
   bvh::Clip truth;
   metrics::QuatSeq truth_local;  // frames x joints
   std::vector<int> parents;
   std::vector<metrics::FootContacts> contacts;  // detected on the truth (for foot skate)
   std::unique_ptr<BodyModel<kMaxSegments>> model;
 };
+
+// The subject of a CMU clip name "SS_TT" (SS), or -1 when the name has no such prefix.
+int cmu_subject(const std::string& clip_name);
 
 // Loads data_dir/mocap/cmu/NAME.bvh; false with *error on a parse or model failure.
 bool load_clip_case(const std::string& data_dir, const std::string& name, ClipCase* out,
@@ -44,6 +68,16 @@ baselines::OrientationTrack truth_track(const bvh::Clip& clip);
 // What the simulated sensors report for that motion (one sensor per joint, seeded).
 baselines::OrientationTrack noisy_track(const bvh::Clip& clip, const sim::SensorModelParams& p,
                                         uint64_t seed);
+
+// The clip's motion with the joint model's noise on each joint's parent-relative rotation (the
+// root's too), composed down the hierarchy into segment orientations; no gyro (seeded).
+baselines::OrientationTrack joint_noise_track(const bvh::Clip& clip, const JointNoiseParams& p,
+                                              uint64_t seed);
+// The input a noise level gives for the clip.
+baselines::OrientationTrack noisy_input(const bvh::Clip& clip, const NoiseLevel& noise,
+                                        uint64_t seed);
+// The track without its first `frames` frames.
+baselines::OrientationTrack drop_leading_frames(const baselines::OrientationTrack& t, int frames);
 
 // Parent-relative rotations of a track: q_parent_joint = conj(q_world_parent) q_world_joint.
 metrics::QuatSeq local_rotations(const baselines::OrientationTrack& t,

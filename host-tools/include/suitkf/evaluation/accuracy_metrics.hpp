@@ -21,6 +21,14 @@ Group joint_group(const std::string& joint_name);
 
 constexpr int kMinLag = -10, kMaxLag = 40;  // frames searched for the lag
 
+// Issue 16's discontinuity figures. A clip start is over at the first frame from which the
+// output's error (RMS over the joints) stays within kRecoveryFactor times the input's noise level
+// (its RMS error over the clip) for kRecoveryWindow frames. An output frame counts as a failure
+// where the input is within kInputOkDeg of the truth and the output is not within 45 degrees.
+constexpr int kRecoveryWindow = 10;
+constexpr double kRecoveryFactor = 2.0;
+constexpr double kInputOkDeg = 5.0;
+
 struct AccuracySums {
   double sq_error[kGroupCount] = {};  // rad^2
   double n_error[kGroupCount] = {};
@@ -29,6 +37,12 @@ struct AccuracySums {
   double range_violations = 0, joint_frames = 0;
   double skate_sum = 0, skate_clips = 0;  // m/s, one mean per clip with contacts
   std::vector<double> xcov = std::vector<double>(kMaxLag - kMinLag + 1, 0.0);
+  std::vector<double> sq_joint, n_joint;  // per joint, rad^2
+  // With the input's error known: the largest output error where the input is within
+  // kInputOkDeg (rad), and the clip start's recovery in frames (pooled: the slowest clip).
+  double worst_where_input_ok_rad = 0;
+  double start_recovery_frames = 0;
+  bool has_input = false;
   void add(const AccuracySums& o);
 };
 
@@ -39,6 +53,10 @@ struct AccuracyFigures {
   double dof_deg = 0;
   double range_violation_pct = 0;  // of joint-frames, outside the range by more than 1 deg
   double skate_m_s = 0;            // NaN without contacts
+  int worst_joint = -1;            // the joint with the largest RMS error, and that error
+  double worst_joint_deg = 0;
+  double worst_where_input_ok_deg = 0;  // NaN without the input
+  double start_recovery_frames = 0;     // NaN without the input
 };
 
 // `local` and `truth_local` are frames x joints; joints gives the specs (DOF, ranges); the
@@ -47,7 +65,13 @@ struct AccuracyFigures {
 AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* truth_local,
                      const std::vector<std::string>& joint_names,
                      const std::vector<JointSpec>& joints, double rate_hz,
-                     const bvh::Clip* out_clip, const std::vector<metrics::FootContacts>* contacts);
+                     const bvh::Clip* out_clip, const std::vector<metrics::FootContacts>* contacts,
+                     const metrics::QuatSeq* input_local = nullptr);
+
+// With `input_local` (the filter's input, same layout) the discontinuity figures are measured
+// too. The first frame from which `frame_error` stays within `bound` for kRecoveryWindow frames
+// (frame_error.size() if it never does). Exposed for tests.
+int recovery_frame(const std::vector<double>& frame_error, double bound);
 
 AccuracyFigures summarize(const AccuracySums& s);
 
