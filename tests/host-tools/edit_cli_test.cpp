@@ -309,11 +309,15 @@ TEST(BenchCli, AccuracyUncertaintyFactorSmoothsOursAndBadNumbersExitWith2) {
   ASSERT_EQ(base.exit_code, 0) << base.output;
   ASSERT_EQ(wide.exit_code, 0) << wide.output;
   const std::vector<double> a = causal_jitters(base.output), b = causal_jitters(wide.output);
-  ASSERT_EQ(a.size(), 2u) << base.output.substr(0, 400);
-  ASSERT_EQ(b.size(), 2u);
-  // Three times the uncertainty smooths more at both noise levels.
-  EXPECT_LT(b[0], a[0]);
-  EXPECT_LT(b[1], a[1]);
+  // Two noise models at two levels each.
+  ASSERT_EQ(a.size(), 4u) << base.output.substr(0, 400);
+  ASSERT_EQ(b.size(), 4u);
+  // Three times the uncertainty smooths more at every noise level.
+  for (size_t k = 0; k < a.size(); ++k) EXPECT_LT(b[k], a[k]) << k;
+  // The leave-one-subject-out table has both clips, each of its own subject.
+  EXPECT_NE(base.output.find("\"held_out\": {\"clips\": [{\"clip\": \"02_01\", \"subject\": 2"),
+            std::string::npos);
+  EXPECT_NE(base.output.find("{\"clip\": \"07_01\", \"subject\": 7"), std::string::npos);
   for (const char* bad : {"--seed x", "--seed -1", "--seed 1.5", "--uncertainty-factor 0",
                           "--uncertainty-factor -3", "--uncertainty-factor 2x"}) {
     const CliRun r = run_cli(std::string("bench accuracy --quick ") + bad);

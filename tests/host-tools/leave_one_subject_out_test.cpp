@@ -30,9 +30,9 @@ ClipSums clip(const char* name, int subject, std::vector<double> errors, double 
   return c;
 }
 
-// Lower error scores higher.
-double least_error(const std::vector<AccuracySums>& pooled, int s) {
-  return -summarize(pooled[size_t(s)]).error_deg[kAll];
+// Lower pooled error scores higher.
+double least_error(const std::vector<const ClipSums*>& training, int s) {
+  return -summarize(pool_clips(training)[size_t(s)]).error_deg[kAll];
 }
 
 TEST(LeaveOneSubjectOut, TheChoiceIsTheBestOnTheOtherSubjectsClips) {
@@ -52,10 +52,12 @@ TEST(LeaveOneSubjectOut, TheScoreNeverSeesTheHeldOutSubject) {
   std::vector<ClipSums> clips = {clip("01_01", 1, {0.3, 0.2}, 100),
                                  clip("02_01", 2, {0.1, 0.9}, 40),
                                  clip("03_01", 3, {0.3, 0.2}, 100)};
-  const SettingScore checked = [](const std::vector<AccuracySums>& pooled, int s) {
-    // Subjects 1 and 3 only: 200 joint-frames per setting, never subject 2's 40.
-    EXPECT_DOUBLE_EQ(pooled[size_t(s)].n_error[kAll], 200.0);
-    return least_error(pooled, s);
+  const SettingScore checked = [](const std::vector<const ClipSums*>& training, int s) {
+    // Subjects 1 and 3 only, never subject 2's clip.
+    EXPECT_EQ(training.size(), 2u);
+    for (const ClipSums* c : training) EXPECT_NE(c->subject, 2);
+    EXPECT_DOUBLE_EQ(pool_clips(training)[size_t(s)].n_error[kAll], 200.0);
+    return least_error(training, s);
   };
   const int before = choose_leaving_out(clips, 2, {0, 1}, checked);
   for (AccuracySums& s : clips[1].settings) s = sums_with_error(1e-6, 40);  // anything at all
@@ -68,8 +70,8 @@ TEST(LeaveOneSubjectOut, NoChoiceWithoutAnotherSubjectOrAFiniteScore) {
   const std::vector<ClipSums> one = {clip("02_01", 2, {0.1, 0.2}), clip("02_02", 2, {0.1, 0.2})};
   EXPECT_EQ(choose_leaving_out(one, 2, {0, 1}, least_error), -1);
   const std::vector<ClipSums> two = {clip("02_01", 2, {0.1, 0.2}), clip("03_01", 3, {0.1, 0.2})};
-  const SettingScore only_one = [](const std::vector<AccuracySums>& pooled, int s) {
-    return s == 0 ? std::nan("") : least_error(pooled, s);
+  const SettingScore only_one = [](const std::vector<const ClipSums*>& training, int s) {
+    return s == 0 ? std::nan("") : least_error(training, s);
   };
   EXPECT_EQ(choose_leaving_out(two, 2, {0, 1}, only_one), 1);
   EXPECT_EQ(cmu_subject("02_01"), 2);
@@ -136,6 +138,38 @@ TEST_F(CmuClip, JointNoiseIsOnEachJointsLocalRotation) {
     spikes += e > 1.0;
   }
   EXPECT_NEAR(double(spikes) / double(spiked.size()), 0.05, 0.005);
+}
+
+// The capture's own glitch: CMU 06_01's left thumb turns 173 degrees for three frames (458-460
+// of the file, 457-459 of the truth after its T-pose frame) and back; nothing else in it, or in
+// the walk, jumps that way.
+TEST(CaptureGlitch, TheThumbsHalfTurnInTheBasketballClipIsMaskedAndNothingElse) {
+  ClipCase c;
+  std::string error;
+  ASSERT_TRUE(load_clip_case(SUITKF_DATA_DIR, "06_01", &c, &error)) << error;
+  int thumb = -1;
+  for (size_t j = 0; j < c.truth.joints.size(); ++j)
+    if (c.truth.joints[j].name == "LThumb") thumb = int(j);
+  ASSERT_GE(thumb, 0);
+  const size_t n = c.truth.joints.size();
+  std::vector<int> masked;
+  for (size_t i = 0; i < c.truth_glitch.size(); ++i)
+    if (c.truth_glitch[i]) {
+      EXPECT_EQ(int(i % n), thumb);
+      masked.push_back(int(i / n));
+    }
+  EXPECT_EQ(masked, (std::vector<int>{457, 458, 459}));
+  ClipCase walk;
+  ASSERT_TRUE(load_clip_case(SUITKF_DATA_DIR, "02_01", &walk, &error)) << error;
+  for (uint8_t g : walk.truth_glitch) EXPECT_EQ(g, 0);
+}
+
+// A lasting step is no glitch: only a jump that comes back is masked.
+TEST(CaptureGlitch, OnlyAJumpThatComesBackIsMasked) {
+  const Quat<double> a(1, 0, 0, 0), b(0, 1, 0, 0);  // 180 degrees apart
+  metrics::QuatSeq back = {a, a, b, b, a, a}, lasting = {a, a, b, b, b, b};
+  EXPECT_EQ(capture_glitch_mask(back, 1), (std::vector<uint8_t>{0, 0, 1, 1, 0, 0}));
+  EXPECT_EQ(capture_glitch_mask(lasting, 1), (std::vector<uint8_t>(6, 0)));
 }
 
 }  // namespace

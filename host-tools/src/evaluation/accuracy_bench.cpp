@@ -53,8 +53,8 @@ bool run_grid(const std::vector<ClipCase>& clips, const NoiseLevel& noise, uint6
       return false;
     }
     const ClipModels models{cc.model.get(), &fitted_model, fitted.settings};
-    truth_sums->add(
-        measure(cc.truth_local, &cc.truth_local, names, joints, rate, &cc.truth, &cc.contacts));
+    truth_sums->add(measure(cc.truth_local, &cc.truth_local, names, joints, rate, &cc.truth,
+                            &cc.contacts, nullptr, &cc.truth_glitch));
     ClipSums sums;
     sums.clip = cc.name;
     sums.subject = cc.subject;
@@ -69,7 +69,7 @@ bool run_grid(const std::vector<ClipCase>& clips, const NoiseLevel& noise, uint6
       out = drop_leading_frames(out, 1);
       const bvh::Clip out_clip = clip_from_track(cc.truth, out, cc.parents);
       sums.settings[s] = measure(local_rotations(out, cc.parents), &cc.truth_local, names, joints,
-                                 rate, &out_clip, &cc.contacts, &input_local);
+                                 rate, &out_clip, &cc.contacts, &input_local, &cc.truth_glitch);
     }
     per_clip->push_back(std::move(sums));
   }
@@ -215,6 +215,7 @@ bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string*
     if (!load_clip_case(o.data_dir, name, &clips.back(), error)) return false;
     report->clips.push_back(name);
     report->frames += clips.back().truth.frame_count;
+    for (uint8_t g : clips.back().truth_glitch) report->glitch_joint_frames += g;
   }
   SuitPicks picks;
   std::vector<FilterSetting> suit_grid;

@@ -58,6 +58,26 @@ std::vector<NoiseLevel> default_noise_levels() {
   return out;
 }
 
+std::vector<uint8_t> capture_glitch_mask(const metrics::QuatSeq& truth, int joints) {
+  const int frames = joints > 0 ? int(truth.size()) / joints : 0;
+  std::vector<uint8_t> mask(truth.size(), 0);
+  const auto at = [&](int f, int j) -> const Quat<double>& {
+    return truth[size_t(f) * joints + j];
+  };
+  for (int j = 0; j < joints; ++j) {
+    for (int a = 1; a < frames; ++a) {
+      if (angle_between_rad(at(a - 1, j), at(a, j)) <= kMaxRotationPerStepRad) continue;
+      for (int b = a + 1; b < frames && b <= a + kMaxGlitchFrames; ++b) {
+        if (angle_between_rad(at(a - 1, j), at(b, j)) > kMaxRotationPerStepRad) continue;
+        for (int f = a; f < b; ++f) mask[size_t(f) * joints + j] = 1;
+        a = b;
+        break;
+      }
+    }
+  }
+  return mask;
+}
+
 int cmu_subject(const std::string& name) {
   const size_t cut = name.find('_');
   if (cut == 0 || cut == std::string::npos || cut > 3) return -1;
@@ -96,6 +116,7 @@ bool load_clip_case(const std::string& data_dir, const std::string& name, ClipCa
   out->parents.clear();
   for (const bvh::Joint& j : clip.joints) out->parents.push_back(j.parent);
   out->truth_local = metrics::clip_local_rotations(clip);
+  out->truth_glitch = capture_glitch_mask(out->truth_local, int(clip.joints.size()));
   out->contacts = metrics::detect_contacts(clip, metrics::default_foot_joints(clip));
   out->truth = std::move(clip);
   return true;

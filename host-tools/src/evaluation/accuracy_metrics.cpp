@@ -55,6 +55,7 @@ void AccuracySums::add(const AccuracySums& o) {
   sq_accel += o.sq_accel, n_accel += o.n_accel;
   sq_dof += o.sq_dof, n_dof += o.n_dof;
   range_violations += o.range_violations, joint_frames += o.joint_frames;
+  skipped += o.skipped;
   skate_sum += o.skate_sum, skate_clips += o.skate_clips;
   for (size_t k = 0; k < xcov.size() && k < o.xcov.size(); ++k) xcov[k] += o.xcov[k];
   if (sq_joint.size() < o.sq_joint.size()) {
@@ -84,7 +85,7 @@ AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* trut
                      const std::vector<std::string>& names, const std::vector<JointSpec>& joints,
                      double rate_hz, const bvh::Clip* out_clip,
                      const std::vector<metrics::FootContacts>* contacts,
-                     const metrics::QuatSeq* input) {
+                     const metrics::QuatSeq* input, const std::vector<uint8_t>* skip) {
   AccuracySums s;
   const int n = int(names.size());
   if (n == 0) return s;
@@ -93,10 +94,15 @@ AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* trut
     s.sq_joint.assign(size_t(n), 0.0);
     s.n_joint.assign(size_t(n), 0.0);
     const bool with_input = input != nullptr && input->size() == local.size();
-    std::vector<double> frame_sq(frames, 0.0);
-    double input_sq = 0;
+    const bool with_skip = skip != nullptr && skip->size() == local.size();
+    std::vector<double> frame_sq(frames, 0.0), frame_n(frames, 0.0);
+    double input_sq = 0, input_n = 0;
     for (size_t f = 0; f < frames; ++f)
       for (int j = 0; j < n; ++j) {
+        if (with_skip && (*skip)[f * n + j]) {
+          s.skipped += 1;
+          continue;
+        }
         const double e = angle_between_rad(local[f * n + j], (*truth)[f * n + j]);
         for (int g : {int(kAll), int(joint_group(names[j]))}) {
           s.sq_error[g] += e * e;
@@ -105,16 +111,19 @@ AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* trut
         s.sq_joint[size_t(j)] += e * e;
         s.n_joint[size_t(j)] += 1;
         frame_sq[f] += e * e;
+        frame_n[f] += 1;
         if (!with_input) continue;
         const double e_in = angle_between_rad((*input)[f * n + j], (*truth)[f * n + j]);
         input_sq += e_in * e_in;
+        input_n += 1;
         if (e_in * kDeg < kInputOkDeg)
           s.worst_where_input_ok_rad = std::max(s.worst_where_input_ok_rad, e);
       }
     if (with_input && frames > 0) {
       std::vector<double> frame_rms(frames);
-      for (size_t f = 0; f < frames; ++f) frame_rms[f] = std::sqrt(frame_sq[f] / n);
-      const double noise = std::sqrt(input_sq / (double(frames) * n));
+      for (size_t f = 0; f < frames; ++f)
+        frame_rms[f] = frame_n[f] > 0 ? std::sqrt(frame_sq[f] / frame_n[f]) : 0.0;
+      const double noise = input_n > 0 ? std::sqrt(input_sq / input_n) : 0.0;
       s.start_recovery_frames = recovery_frame(frame_rms, kRecoveryFactor * noise);
       s.has_input = true;
     }

@@ -138,8 +138,10 @@ std::string held_out_clip_json(const HeldOutClip& c) {
 }  // namespace
 
 void print_accuracy_text(const AccuracyReport& r, std::FILE* out) {
-  std::fprintf(out, "accuracy on %zu CMU clip(s), %d frames at 120 Hz; joint angles vs the clip\n",
-               r.clips.size(), r.frames);
+  std::fprintf(out,
+               "accuracy on %zu CMU clip(s), %d frames at 120 Hz; joint angles vs the clip (%d "
+               "joint-frames of capture glitches left out)\n",
+               r.clips.size(), r.frames, r.glitch_joint_frames);
   for (const NoiseResult& n : r.noise) {
     std::fprintf(out, "\n== noise: %s (our jitter: causal %.0f, smoother %.0f deg/s^2)\n",
                  n.noise.c_str(), n.causal_jitter, n.smoother_jitter);
@@ -189,8 +191,8 @@ void print_accuracy_json(const AccuracyReport& r, std::FILE* out) {
   std::fprintf(out, "{\"clips\": [");
   for (size_t i = 0; i < r.clips.size(); ++i)
     std::fprintf(out, "%s%s", i ? ", " : "", q(r.clips[i]).c_str());
-  std::fprintf(out, "], \"frames\": %d, \"seconds\": %s, \"noise\": [", r.frames,
-               num(r.seconds, 2).c_str());
+  std::fprintf(out, "], \"frames\": %d, \"glitch_joint_frames\": %d, \"seconds\": %s, \"noise\": [",
+               r.frames, r.glitch_joint_frames, num(r.seconds, 2).c_str());
   for (size_t k = 0; k < r.noise.size(); ++k) {
     const NoiseResult& n = r.noise[k];
     std::fprintf(out,

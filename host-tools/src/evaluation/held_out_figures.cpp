@@ -1,5 +1,6 @@
 #include "held_out_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -64,17 +65,25 @@ HeldOutResult held_out_figures(const std::vector<FilterSetting>& grid,
   for (int k = 0; k < 3; ++k) {
     const std::vector<int> candidates = members(grid, rivals[k].ours);
     const std::vector<int> baseline = members(grid, rivals[k].baseline);
-    // The goals are the criterion: the most below the baseline at equal jitter, among the
-    // settings no worse than their input.
-    const SettingScore score = [&](const std::vector<AccuracySums>& pooled, int s) {
-      const AccuracyFigures f = summarize(pooled[size_t(s)]);
-      if (raw >= 0 && f.error_deg[kAll] > summarize(pooled[size_t(raw)]).error_deg[kAll])
-        return -std::numeric_limits<double>::infinity();
-      AccuracyFigures b;
-      std::string between;
-      if (!at_jitter(front_of(grid, pooled, baseline), f.jitter_deg_s2, &b, &between))
-        return -std::numeric_limits<double>::infinity();
-      return 1.0 - f.error_deg[kAll] / b.error_deg[kAll];
+    // The goals are the criterion, on every clip: each training clip's margin is the lesser of
+    // its gain over the baseline at equal jitter beyond kGoalPct and its error below the input
+    // (both in percent); the setting whose worst training clip has the largest margin wins.
+    const SettingScore score = [&](const std::vector<const ClipSums*>& training, int s) {
+      double worst = std::numeric_limits<double>::infinity();
+      for (const ClipSums* c : training) {
+        const AccuracyFigures f = summarize(c->settings[size_t(s)]);
+        AccuracyFigures b;
+        std::string between;
+        if (!at_jitter(front_of(grid, c->settings, baseline), f.jitter_deg_s2, &b, &between))
+          return -std::numeric_limits<double>::infinity();
+        double margin = 100.0 * (1.0 - f.error_deg[kAll] / b.error_deg[kAll]) - kGoalPct;
+        if (raw >= 0) {
+          const double input = summarize(c->settings[size_t(raw)]).error_deg[kAll];
+          margin = std::min(margin, 100.0 * (1.0 - f.error_deg[kAll] / input));
+        }
+        worst = std::min(worst, margin);
+      }
+      return worst;
     };
     for (int subject : subjects)
       choice[k][subject] =

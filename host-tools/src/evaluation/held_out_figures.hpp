@@ -1,7 +1,7 @@
 // Issue 16's protocol on a noise level's per-clip sums: ours' causal, smoother and gyro rows
-// each get the setting that beat its baseline (One Euro, the Butterworth) most at equal jitter on
-// the other subjects' clips without being worse than the input there, and are reported on this
-// subject's clips. Internal to the evaluation.
+// each get the setting whose worst clip of the other subjects comes closest to the goals (30 %
+// below the baseline, One Euro or the Butterworth, at equal jitter, and below the input), and
+// are reported on this subject's clips. Internal to the evaluation.
 #pragma once
 
 #include <string>

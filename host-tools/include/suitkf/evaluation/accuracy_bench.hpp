@@ -91,7 +91,8 @@ struct SuitRow {
 
 struct AccuracyReport {
   std::vector<std::string> clips;
-  int frames = 0;  // over all clips
+  int frames = 0;               // over all clips
+  int glitch_joint_frames = 0;  // the capture's own glitches, left out of the error
   std::vector<NoiseResult> noise;
   std::vector<SuitRow> suit;
   int suit_frames = 0;

@@ -53,8 +53,17 @@ struct ClipCase {
   metrics::QuatSeq truth_local;  // frames x joints
   std::vector<int> parents;
   std::vector<metrics::FootContacts> contacts;  // detected on the truth (for foot skate)
+  std::vector<uint8_t> truth_glitch;            // frames x joints: capture_glitch_mask
   std::unique_ptr<BodyModel<kMaxSegments>> model;
 };
+
+// The joint-frames where the capture itself glitches (1), frames x joints: a joint's recorded
+// rotation jumps by more than kMaxRotationPerStepRad in one frame, which no body does (120 rad/s
+// at 120 Hz), and comes back within that of where it was within kMaxGlitchFrames; the frames
+// in between are the glitch (CMU 06_01's left thumb turns 173 degrees for three frames). They
+// are left out of every filter's error alike: the reference is wrong there.
+constexpr int kMaxGlitchFrames = 30;
+std::vector<uint8_t> capture_glitch_mask(const metrics::QuatSeq& truth_local, int joints);
 
 // The subject of a CMU clip name "SS_TT" (SS), or -1 when the name has no such prefix.
 int cmu_subject(const std::string& clip_name);

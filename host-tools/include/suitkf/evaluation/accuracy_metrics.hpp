@@ -43,6 +43,7 @@ struct AccuracySums {
   double worst_where_input_ok_rad = 0;
   double start_recovery_frames = 0;
   bool has_input = false;
+  double skipped = 0;  // joint-frames left out of the error (the capture's glitches)
   void add(const AccuracySums& o);
 };
 
@@ -66,11 +67,13 @@ AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* trut
                      const std::vector<std::string>& joint_names,
                      const std::vector<JointSpec>& joints, double rate_hz,
                      const bvh::Clip* out_clip, const std::vector<metrics::FootContacts>* contacts,
-                     const metrics::QuatSeq* input_local = nullptr);
+                     const metrics::QuatSeq* input_local = nullptr,
+                     const std::vector<uint8_t>* skip = nullptr);
 
 // With `input_local` (the filter's input, same layout) the discontinuity figures are measured
-// too. The first frame from which `frame_error` stays within `bound` for kRecoveryWindow frames
-// (frame_error.size() if it never does). Exposed for tests.
+// too; joint-frames where `skip` (same layout) is 1 are left out of the error figures (the
+// capture's own glitches). The first frame from which `frame_error` stays within `bound` for
+// kRecoveryWindow frames (frame_error.size() if it never does). Exposed for tests.
 int recovery_frame(const std::vector<double>& frame_error, double bound);
 
 AccuracyFigures summarize(const AccuracySums& s);

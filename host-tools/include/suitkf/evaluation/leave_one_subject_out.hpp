@@ -21,15 +21,18 @@ struct ClipSums {
 // Per setting, the sums pooled over the clips `keep` accepts.
 std::vector<AccuracySums> pool_clips(const std::vector<ClipSums>& clips,
                                      const std::function<bool(const ClipSums&)>& keep);
+// The same over a list of clips.
+std::vector<AccuracySums> pool_clips(const std::vector<const ClipSums*>& clips);
 
 // The distinct subjects, ascending.
 std::vector<int> subjects_of(const std::vector<ClipSums>& clips);
 
-// A setting's score on pooled sums (higher is better); a non-finite score rules it out.
-using SettingScore = std::function<double(const std::vector<AccuracySums>& pooled, int setting)>;
+// A setting's score on the training clips (higher is better); a non-finite score rules it out.
+using SettingScore =
+    std::function<double(const std::vector<const ClipSums*>& training, int setting)>;
 
 // The candidate with the best score on the clips of every subject but `held_out_subject`; the
-// score never sees that subject's clips. -1 when no other subject has clips or no candidate
+// score is never given that subject's clips. -1 when no other subject has clips or no candidate
 // scores finitely.
 int choose_leaving_out(const std::vector<ClipSums>& clips, int held_out_subject,
                        const std::vector<int>& candidates, const SettingScore& score);
