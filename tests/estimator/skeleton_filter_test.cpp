@@ -347,8 +347,8 @@ struct FourSegments {
 };
 
 // A whole-body jump (segment a turned 90 degrees, so that three of the four samples move that
-// much at once, as the arms do at a clip start after the CMU T-pose) is taken at once: every
-// segment starts afresh from its sample in that frame, the root too.
+// much at once, as the arms do at a clip start after the CMU T-pose) is taken at once: from the
+// first segment that fails its gate on, every segment starts afresh from its sample in that frame.
 TYPED_TEST(SkeletonFilterGate, AWholeBodyJumpIsTakenInItsOwnFrame) {
   using S = TypeParam;
   FourSegments body;
@@ -368,7 +368,8 @@ TYPED_TEST(SkeletonFilterGate, AWholeBodyJumpIsTakenInItsOwnFrame) {
       EXPECT_LT(error, k == 200 ? 2e-3 : 0.03) << k << " " << i;
     }
   }
-  EXPECT_EQ(f.reacquisitions(), 4u);  // one fresh start each
+  // One fresh start each for a, b and c; the root passed its gate before a failed.
+  EXPECT_EQ(f.reacquisitions(), 3u);
 }
 
 // Two of four samples jumping is not a whole-body jump (fewer than kDiscontinuityMinSegments):

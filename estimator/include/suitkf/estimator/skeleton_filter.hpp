@@ -134,10 +134,11 @@ constexpr float kMaxStepQuaternionDistance2 = 0.24483487621f;
 // with the outlier gate on, a frame in which at least kDiscontinuityMinSegments sensed segments,
 // and at least a kDiscontinuityShare of them, have samples more than kDiscontinuityJumpRad
 // (45 degrees) from their last output. Sensor spikes are independent per sensor, so they never
-// make one; every segment with a sample in such a frame starts afresh from it at once, instead
-// of a failing one after outlier_reacquire_frames (issue 16: a clip start held the arms in the
-// T-pose for 4 frames, 90 degrees off). |q1 - q2|^2 of unit quaternions 45 degrees apart,
-// 4 sin^2(pi / 16).
+// make one. It is asked when a sample first fails its gate in a frame (so it costs nothing in
+// the others); from that segment on, every segment with a sample starts afresh from it at once,
+// instead of a failing one after outlier_reacquire_frames (issue 16: a clip start held the arms
+// in the T-pose for 4 frames, 90 degrees off). |q1 - q2|^2 of unit quaternions 45 degrees
+// apart, 4 sin^2(pi / 16).
 constexpr float kDiscontinuityQuaternionDistance2 = 0.15224093498f;
 constexpr int kDiscontinuityMinSegments = 3;
 constexpr int kDiscontinuityShare = 4;  // a quarter
@@ -262,8 +263,12 @@ class SkeletonFilter {
     // The global orientations of the filter states (the references of the children's relative
     // measurements); the published ones (q_world_) differ where the constraints act on the output.
     Quat<S> state_world[N];
-    discontinuity_ = gate_on_ && whole_body_jump(in);
+    // Whether the frame is a whole-body jump is only asked when a sample first fails its gate.
+    frame_in_ = &in;
+    jump_checked_ = false;
+    discontinuity_ = false;
     for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled, state_world);
+    frame_in_ = nullptr;
     step_translation(in);
   }
 
@@ -507,9 +512,9 @@ class SkeletonFilter {
       const Gate gate = report.initialized && !discontinuity_
                             ? gate_check(i, f, z, q_world_segment, r, report)
                             : kPass;
-      // In a whole-body jump every sampled segment starts afresh, those its gate passed too: a
-      // gyro sample cannot be trusted across a jump no motion makes, and a segment inside its
-      // gate would otherwise lag its sample by its gain.
+      // In a whole-body jump, from its first failing segment on, every sampled segment starts
+      // afresh, those whose gate would pass too: a gyro sample cannot be trusted across a jump no
+      // motion makes, and a segment inside its gate would lag its sample by its gain.
       const bool fresh_start = !report.initialized || gate == kReacquire || discontinuity_;
       if (sampled != nullptr) {
         sampled->q_world = q_world_segment;
@@ -597,6 +602,14 @@ class SkeletonFilter {
       failing_run_[i] = 0;
       return kPass;
     }
+    if (!jump_checked_ && frame_in_ != nullptr) {
+      jump_checked_ = true;
+      discontinuity_ = whole_body_jump(i);
+      if (discontinuity_) {
+        failing_run_[i] = 0;
+        return kReacquire;
+      }
+    }
     const bool outage = failing_run_[i] == 0 && report.stale_frames >= reacquire_frames_;
     const bool follows =
         failing_run_[i] > 0 &&
@@ -611,25 +624,26 @@ class SkeletonFilter {
     return kReject;
   }
 
-  // Whether this frame's samples are a discontinuity of the whole body (the constants above):
-  // each sensed, started segment's sample against its last published global orientation, about
-  // 15 operations each. The samples are not normalised: the norm check allows 5 %, far inside
-  // the 45-degree test.
-  bool whole_body_jump(const FrameInput<S, N>& in) const {
+  // Whether this frame's samples are a discontinuity of the whole body (the constants above),
+  // asked when segment `first` is the first of the frame to fail its gate: the segments before it
+  // passed theirs and so did not jump; it and those after it are compared with their last
+  // published global orientations (not yet overwritten this frame), about 40 operations each,
+  // in the few frames where a gate fails. The samples are not normalised: the norm check allows
+  // 5 %, far inside the 45-degree test; a non-finite one compares false.
+  bool whole_body_jump(int first) const {
     static constexpr S kJump2 = S(kDiscontinuityQuaternionDistance2);
+    const FrameInput<S, N>& in = *frame_in_;
     int sensed = 0, jumped = 0;
     for (int i = 0; i < count(); ++i) {
       const SensorSample<S>& sample = in.sensors[i];
       if (!model_->segments[i].has_sensor || !reports_[i].initialized ||
           !(sample.flags & kHasOrientation))
         continue;
-      bool finite = true;
-      for (int k = 0; k < 4; ++k) finite = finite && math::isfinite(sample.q_world_sensor[k]);
-      if (!finite) continue;
+      ++sensed;
+      if (i < first) continue;
       const Quat<S> q = mounted_identity_[i]
                             ? sample.q_world_sensor
                             : multiply(sample.q_world_sensor, q_sensor_segment_[i]);
-      ++sensed;
       if ((nearest_sign(q, q_world_[i]) - q_world_[i]).squaredNorm() > kJump2) ++jumped;
     }
     return jumped >= kDiscontinuityMinSegments && jumped * kDiscontinuityShare >= sensed;
@@ -664,7 +678,9 @@ class SkeletonFilter {
   uint16_t reacquire_frames_ = 0;
   // |q1 - q2|^2 of two unit quaternions kMaxRotationPerStepRad apart: 4 sin^2(angle / 4).
   S max_step2_ = S(0);
-  bool discontinuity_ = false;    // this frame is a whole-body jump (whole_body_jump)
+  const FrameInput<S, N>* frame_in_ = nullptr;  // the frame being stepped
+  bool jump_checked_ = false;                    // whole_body_jump asked this frame
+  bool discontinuity_ = false;  // this frame is a whole-body jump: the rest start afresh
   uint16_t failing_run_[N] = {};  // failing samples in a row, each following the one before
   Quat<S> last_failing_[N];
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
