@@ -259,6 +259,31 @@ TYPED_TEST(SkeletonFilterGate, ASpikeIsRejectedAndLeavesTheStateAsAMissingSample
             2e-3);
 }
 
+// A capture glitch of any size (a half turn, whose quaternion is orthogonal to the truth's, so
+// that neither sign is near it) held for three frames and back: rejected every frame, never
+// reacquired (three frames are fewer than outlier_reacquire_frames), and the segment is on its
+// samples again from the first frame after it.
+TYPED_TEST(SkeletonFilterGate, AHalfTurnGlitchOfThreeFramesIsRejectedAndLeavesNoError) {
+  using S = TypeParam;
+  TwoSegments body;
+  SkeletonFilter<S, 4> f;
+  ASSERT_EQ(f.configure(&body.model, gated_settings()), Status::kOk);
+  for (int k = 0; k < 200; ++k) f.step(frame_as<S>(truth_frame(k, 100, false)));
+  for (int k = 200; k < 203; ++k) {
+    f.step(frame_as<S>(turned(truth_frame(k, 100, false), 180)));
+    EXPECT_EQ(f.report(1).status, SampleStatus::kRejectedOutlier) << k;
+  }
+  for (int k = 203; k < 210; ++k) {
+    f.step(frame_as<S>(truth_frame(k, 100, false)));
+    EXPECT_EQ(f.report(1).status, SampleStatus::kUpdated) << k;
+    const Quat<double> truth = truth_frame(k, 100, false).sensors[1].q_world_sensor;
+    EXPECT_LT(
+        angle_between_rad(Quat<double>(f.q_world_segment(1).template cast<double>()), truth), 0.01)
+        << k;
+  }
+  EXPECT_EQ(f.reacquisitions(), 0u);
+}
+
 TYPED_TEST(SkeletonFilterGate, AStepIsReacquiredWithinTheSetNumberOfFrames) {
   using S = TypeParam;
   TwoSegments body;
