@@ -277,8 +277,8 @@ TYPED_TEST(SkeletonFilterGate, AHalfTurnGlitchOfThreeFramesIsRejectedAndLeavesNo
     f.step(frame_as<S>(truth_frame(k, 100, false)));
     EXPECT_EQ(f.report(1).status, SampleStatus::kUpdated) << k;
     const Quat<double> truth = truth_frame(k, 100, false).sensors[1].q_world_sensor;
-    EXPECT_LT(
-        angle_between_rad(Quat<double>(f.q_world_segment(1).template cast<double>()), truth), 0.01)
+    EXPECT_LT(angle_between_rad(Quat<double>(f.q_world_segment(1).template cast<double>()), truth),
+              0.01)
         << k;
   }
   EXPECT_EQ(f.reacquisitions(), 0u);
@@ -485,6 +485,19 @@ TEST(SkeletonFilter, SensorNoiseSettingsUseTheNoiseVariance) {
   TwoSegments body;
   SkeletonFilter<double, 4> f;
   EXPECT_EQ(f.configure(&body.model, bad), Status::kBadArgument);
+}
+
+// The optical capture's settings are the sensors' but for the blend: each joint is measured
+// against its parent's sample alone.
+TEST(SkeletonFilter, JointNoiseSettingsAreTheSensorsWithoutTheBlend) {
+  constexpr FilterSettings sensor = sensor_noise_settings(3.0f), joint = joint_noise_settings(3.0f);
+  static_assert(joint.measurement_uncertainty == sensor.measurement_uncertainty);
+  EXPECT_EQ(joint.outlier_gate, sensor.outlier_gate);
+  EXPECT_EQ(joint.process_noise_rate, sensor.process_noise_rate);
+  EXPECT_EQ(joint.process_noise_speed_rad_s, sensor.process_noise_speed_rad_s);
+  EXPECT_TRUE(joint.parent_sample_reference);
+  EXPECT_TRUE(sensor.parent_reference_blend);
+  EXPECT_FALSE(joint.parent_reference_blend);
 }
 
 // The speed-dependent process noise: 1 + (|rate| / speed)^2, capped at 101 (Q7.24 range), and 1

@@ -222,6 +222,24 @@ TEST(EditCli, SensorNoiseTuningSmoothesTheNoisyInputToo) {
   EXPECT_EQ(run_cli("edit " + in + " -o x.bvh --sensor-noise -1").exit_code, 2);
 }
 
+// --joint-noise: the optical capture's setting (joint_noise_settings) smooths the same noisy walk,
+// and gives a different output from --sensor-noise (no blend of the parent's reference).
+TEST(EditCli, JointNoiseTuningSmoothesAndExcludesSensorNoise) {
+  const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
+  const CliRun r = run_cli("edit " + in + " -o " + temp_path("joint_noise.bvh") +
+                           " --noise-deg 2 --seed 1 --joint-noise 2 --report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto [noisy, filtered] = reported_jitter(r.output);
+  EXPECT_LT(filtered, noisy / 2) << r.output;
+  const CliRun s = run_cli("edit " + in + " -o " + temp_path("sensor_noise_2.bvh") +
+                           " --noise-deg 2 --seed 1 --sensor-noise 2 --report");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_NE(reported_jitter(s.output).second, filtered);
+  for (const char* bad :
+       {"--joint-noise -1", "--joint-noise x", "--joint-noise 2 --sensor-noise 2"})
+    EXPECT_EQ(run_cli("edit " + in + " -o x.bvh " + bad).exit_code, 2) << bad;
+}
+
 TEST(EditCli, MalformedFileGetsOneLineWithItsLineNumberAndExitCode2) {
   const std::string bad = temp_path("bad.bvh");
   std::ofstream(bad)

@@ -42,6 +42,9 @@ constexpr const char* kEditUsage =
     "                      uncertainty from that variance, an outlier gate and a process noise\n"
     "                      that grows with joint speed (the setting of suitkf bench accuracy);\n"
     "                      --uncertainty and --process-noise still override it\n"
+    "  --joint-noise D     tune for a capture whose joint rotations carry D degrees of noise\n"
+    "                      (optical mocap solved onto a skeleton): as --sensor-noise, with\n"
+    "                      each joint measured against its parent's sample alone\n"
     "  --noise-deg S       first add seeded Gaussian noise of S degrees to every joint's global\n"
     "                      orientation, as a sensor's (the clean input is then the ground truth)\n"
     "  --seed N            seed of --noise-deg (default 1)\n"
@@ -226,13 +229,14 @@ int run_edit(int argc, char** argv) {
   std::string error;
   const bool show_progress = !args.take_flag("--quiet") && isatty(STDERR_FILENO);
   std::optional<std::string> out_path, uncertainty, position_uncertainty, process_noise, noise_deg,
-      sensor_noise, seed, constraints, fit_axes, write_joints, stage, weight, contact, smoother,
-      transition, at, length;
+      sensor_noise, joint_noise, seed, constraints, fit_axes, write_joints, stage, weight, contact,
+      smoother, transition, at, length;
   if (!args.take_value("-o", &out_path, &error) ||
       !args.take_value("--uncertainty", &uncertainty, &error) ||
       !args.take_value("--position-uncertainty", &position_uncertainty, &error) ||
       !args.take_value("--process-noise", &process_noise, &error) ||
       !args.take_value("--sensor-noise", &sensor_noise, &error) ||
+      !args.take_value("--joint-noise", &joint_noise, &error) ||
       !args.take_value("--noise-deg", &noise_deg, &error) ||
       !args.take_value("--seed", &seed, &error) ||
       !args.take_value("--constraints", &constraints, &error) ||
@@ -260,6 +264,12 @@ int run_edit(int argc, char** argv) {
       return usage_error(error);
     if (value < 0 || value > 90) return usage_error("--sensor-noise must be 0..90 degrees");
     options.settings = sensor_noise_settings(float(value), options.settings);
+  }
+  if (joint_noise) {
+    if (sensor_noise) return usage_error("--sensor-noise and --joint-noise exclude each other");
+    if (!Args::to_double("--joint-noise", *joint_noise, &value, &error)) return usage_error(error);
+    if (value < 0 || value > 90) return usage_error("--joint-noise must be 0..90 degrees");
+    options.settings = joint_noise_settings(float(value), options.settings);
   }
   if (uncertainty) {
     if (!Args::to_double("--uncertainty", *uncertainty, &value, &error)) return usage_error(error);

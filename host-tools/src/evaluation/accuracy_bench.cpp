@@ -103,7 +103,7 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   AccuracyFigures sample_only{}, parent_estimate{}, gyro_unconstrained{}, table_in_filter{};
   std::string sample_params, estimate_params, gyro_params;
   std::string ours_params, shipped_params;
-  bool has_gyro = false;
+  bool has_gyro = false, has_sample_only = false;
   for (size_t s = 0; s < grid.size(); ++s) {
     const AccuracyFigures f = summarize(sums[s]);
     Curve& c = curves[grid[s].family];
@@ -119,7 +119,8 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
     if (grid[s].family == Family::kOursSmoother && grid[s].is_default) smoother = f;
     if (grid[s].family == Family::kOursUnconstrained) unconstrained = f;
     if (grid[s].family == Family::kOursTableInFilter) table_in_filter = f;
-    if (grid[s].family == Family::kOursSampleOnly) sample_only = f, sample_params = grid[s].params;
+    if (grid[s].family == Family::kOursSampleOnly)
+      sample_only = f, sample_params = grid[s].params, has_sample_only = true;
     if (grid[s].family == Family::kOursParentEstimate)
       parent_estimate = f, estimate_params = grid[s].params;
     if (grid[s].family == Family::kRaw) raw = f;
@@ -146,8 +147,10 @@ void assemble(const std::vector<FilterSetting>& grid, const std::vector<Accuracy
   r.push_back(row(family_name(Family::kOursTableInFilter), ours_params, true, table_in_filter));
   // The reference ablations, each against One Euro at its own jitter.
   const ResultRow oe_sample = at(oe, sample_only.jitter_deg_s2, " @ the no-blend row's jitter");
-  r.push_back(oe_sample);
-  r.push_back(row(family_name(Family::kOursSampleOnly), sample_params, true, sample_only));
+  if (has_sample_only) {  // with the joints' noise the parent's sample alone is the main row
+    r.push_back(oe_sample);
+    r.push_back(row(family_name(Family::kOursSampleOnly), sample_params, true, sample_only));
+  }
   const ResultRow oe_estimate = at(oe, parent_estimate.jitter_deg_s2, " @ the paper row's jitter");
   r.push_back(oe_estimate);
   r.push_back(
@@ -221,9 +224,9 @@ bool run_accuracy(const AccuracyOptions& o, AccuracyReport* report, std::string*
   std::vector<FilterSetting> suit_grid;
   bool first = true;
   for (const NoiseLevel& noise : default_noise_levels()) {
-    const bool gyro = noise.model == NoiseModel::kSensorGlobal;
-    const std::vector<FilterSetting> grid =
-        filter_grid(noise.noise_deg, noise.params.gyro_noise_rad_s, o.uncertainty_factor, gyro);
+    const bool joint_noise = noise.model == NoiseModel::kJointLocal;
+    const std::vector<FilterSetting> grid = filter_grid(
+        noise.noise_deg, noise.params.gyro_noise_rad_s, o.uncertainty_factor, joint_noise);
     if (first) suit_grid = grid;
     std::vector<ClipSums> per_clip;
     AccuracySums truth;

@@ -119,7 +119,8 @@ FilterSetting shipped_setting(Family family) {
 }
 
 std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s,
-                                       float uncertainty_factor, bool with_gyro) {
+                                       float uncertainty_factor, bool joint_noise) {
+  const bool with_gyro = !joint_noise;
   std::vector<FilterSetting> g;
   g.push_back({Family::kRaw, "-", false, [](const ClipModels&, const auto&) {
                  return std::make_unique<baselines::RawInput>();
@@ -147,18 +148,21 @@ std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s
                    return std::make_unique<baselines::ButterworthFilter>(fc);
                  }});
   // Ours from the sensors' stated noise, the same rule at every noise level.
-  FilterSettings derived = sensor_noise_settings(float(noise_deg));
+  FilterSettings derived = joint_noise ? joint_noise_settings(float(noise_deg))
+                                       : sensor_noise_settings(float(noise_deg));
   if (uncertainty_factor > 0)
     derived.measurement_uncertainty *= uncertainty_factor / kNoiseUncertaintyFactor;
   derived.gyro_noise_rad_s = float(gyro_noise_rad_s);
   const std::string d = "from the noise: " + describe(derived);
   g.push_back(ours(Family::kOursUnconstrained, derived, d, false));
   g.push_back(ours(Family::kOurs, derived, d, true));
-  // Ablations of the relative measurement's reference (parent_reference.hpp).
+  // Ablations of the relative measurement's reference (parent_reference.hpp); with the joints'
+  // noise the parent's sample alone is the setting itself.
   FilterSettings sample_only = derived;
   sample_only.parent_reference_blend = false;
-  g.push_back(
-      ours(Family::kOursSampleOnly, sample_only, "from the noise: " + describe(sample_only), true));
+  if (!joint_noise)
+    g.push_back(ours(Family::kOursSampleOnly, sample_only,
+                     "from the noise: " + describe(sample_only), true));
   FilterSettings parent_estimate = derived;
   parent_estimate.parent_sample_reference = false;
   g.push_back(ours(Family::kOursParentEstimate, parent_estimate,

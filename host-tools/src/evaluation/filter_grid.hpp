@@ -53,9 +53,10 @@ struct FilterSetting {
 // baselines' grids do not depend on it; ours is set from it as a user would from a datasheet
 // (sensor_noise_settings), with a sweep of the uncertainty around it for the plot.
 // `uncertainty_factor` (0: kNoiseUncertaintyFactor) replaces the factor of the noise-derived rows.
-// Without `with_gyro` (an optical capture has none) the gyro rows are left out.
+// For noise on the joints' rotations (`joint_noise`: an optical capture, which has no gyro)
+// ours is set by joint_noise_settings and the gyro rows are left out.
 std::vector<FilterSetting> filter_grid(double noise_deg, double gyro_noise_rad_s,
-                                       float uncertainty_factor = 0, bool with_gyro = true);
+                                       float uncertainty_factor = 0, bool joint_noise = false);
 
 // Ours (kOurs, kOursUnconstrained or kOursSmoother) with the shipped defaults (uncertainty
 // 0.005, no gate): the real suit recording's sensors have no stated noise or calibration.

@@ -125,6 +125,20 @@ constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings b
   return base;
 }
 
+// Settings for a capture whose noise is on each joint's parent-relative rotation, of the stated
+// degrees per axis (optical motion capture solved onto a skeleton): as sensor_noise_settings,
+// but each relative measurement is taken against the parent's sample alone, without the blend
+// with its estimate. There conj(m_parent) m_segment is the captured joint rotation itself: the
+// parent's noise cancels out of it (the child's global orientation carries it too), so its
+// error is the joint's own white noise, the filter model's assumption, where the blend would mix
+// the parent's correlated estimation error back in (suitkf bench accuracy, joint noise model:
+// the blend's row is the worse one there).
+constexpr FilterSettings joint_noise_settings(float noise_deg, FilterSettings base = {}) {
+  base = sensor_noise_settings(noise_deg, base);
+  base.parent_reference_blend = false;
+  return base;
+}
+
 // |q1 - q2|^2 of two unit quaternions kMaxRotationPerStepRad (1 rad) apart, 4 sin^2(1 rad / 4):
 // a constant, so that no libm sine (whose last bit differs between the host's and newlib's) enters
 // the fixed-point image's arithmetic (skeleton_filter_test checks it against its definition).
@@ -679,8 +693,8 @@ class SkeletonFilter {
   // |q1 - q2|^2 of two unit quaternions kMaxRotationPerStepRad apart: 4 sin^2(angle / 4).
   S max_step2_ = S(0);
   const FrameInput<S, N>* frame_in_ = nullptr;  // the frame being stepped
-  bool jump_checked_ = false;                    // whole_body_jump asked this frame
-  bool discontinuity_ = false;  // this frame is a whole-body jump: the rest start afresh
+  bool jump_checked_ = false;                   // whole_body_jump asked this frame
+  bool discontinuity_ = false;    // this frame is a whole-body jump: the rest start afresh
   uint16_t failing_run_[N] = {};  // failing samples in a row, each following the one before
   Quat<S> last_failing_[N];
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
