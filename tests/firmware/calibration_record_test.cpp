@@ -89,6 +89,12 @@ TEST(CalibrationRecord, RefusesEveryKindOfBadRecordWithItsReason) {
   bad[kCalibrationHeaderSize + 3] ^= 0x40;  // the first mounting's w: its exponent, far from unit
   reseal(&bad);
   EXPECT_EQ(decode(bad, r.topology_hash, &out), RecordStatus::kBadValue);
+  // A sealed record whose reserved byte is not 0 (fuzz_calibration_record's find: it decoded and
+  // encoded back differently).
+  bad = good;
+  bad[7] = 0x28;
+  reseal(&bad);
+  EXPECT_EQ(decode(bad, r.topology_hash, &out), RecordStatus::kBadValue);
   EXPECT_EQ(out.count, 99) << "nothing written on failure";
   EXPECT_STRNE(to_string(RecordStatus::kBadCrc), "?");
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 
@@ -225,8 +226,11 @@ TEST(KalmanFilterAdapter, TheGyroIsFusedOnlyWhenAsked) {
   OrientationTrack truth;
   truth.segment_count = model->count;
   truth.rate_hz = 120;
-  for (const auto& frame : edit::clip_global_rotations(r.clip))
-    for (const Eigen::Quaterniond& q : frame)
+  // From the capture's first frame: the rate across the converter's T-pose frame 0 and the
+  // capture (a whole-body jump, 90 degrees in a frame) is no motion a gyro could measure.
+  const auto frames = edit::clip_global_rotations(r.clip);
+  for (size_t f = 1; f < frames.size(); ++f)
+    for (const Eigen::Quaterniond& q : frames[f])
       truth.q_world.emplace_back(q.w(), q.x(), q.y(), q.z());
   const int n = truth.segment_count;
   OrientationTrack noisy = truth;
@@ -247,11 +251,11 @@ TEST(KalmanFilterAdapter, TheGyroIsFusedOnlyWhenAsked) {
     }
   OrientationTrack no_rates = noisy;
   no_rates.rate_rad_s.clear();
-  // Against the parent's estimate (the paper's hierarchy) exact rates halve the squared error of
-  // the global orientations at least; against the parent's sample the error without them is
-  // already lower and they take off less (53.1 to 31.9 rad^2, measured; required: a quarter);
-  // against the blend of the two (sensor_noise_settings) lower still and they take off a fifth
-  // (28.3 to 22.3, measured; required: a tenth).
+  // Exact rates take off most of the squared error of the global orientations: measured 18.4 to
+  // 6.7 rad^2 against the parent's estimate (the paper's hierarchy; required: half), 39.5 to 7.5
+  // against the parent's sample (required: a quarter), 23.1 to 6.9 against the blend of the two
+  // (sensor_noise_settings; required: a tenth). (Session 7, from the T-pose frame on, whose jump
+  // dominated every figure: 53.1 to 31.9 against the sample, 28.3 to 22.3 against the blend.)
   enum Reference { kEstimate, kSample, kBlend };
   for (const Reference reference : {kEstimate, kSample, kBlend}) {
     KalmanVariant v;
@@ -270,6 +274,8 @@ TEST(KalmanFilterAdapter, TheGyroIsFusedOnlyWhenAsked) {
       without += std::pow(angle_between_rad(a.q_world[i], truth.q_world[i]), 2);
       with += std::pow(angle_between_rad(c.q_world[i], truth.q_world[i]), 2);
     }
+    std::printf("reference %d: squared error %.2f rad^2 without the gyro, %.2f with it\n",
+                int(reference), without, with);
     const double required[] = {0.5, 0.75, 0.9};
     EXPECT_LT(with, required[reference] * without) << reference << ": " << with << " " << without;
   }

@@ -49,6 +49,45 @@ HeldOutFigure compare(const AccuracyFigures& ours, const std::vector<GridPoint>&
   return h;
 }
 
+// The goals are the criterion, on every clip: a training clip's margin is the lesser of its gain
+// over the baseline at equal jitter beyond kGoalPct and its error below the input `raw` (both in
+// percent); a setting scores its worst training clip's margin.
+SettingScore goal_margin(const std::vector<FilterSetting>& grid, const std::vector<int>& baseline,
+                         int raw) {
+  return [&grid, baseline, raw](const std::vector<const ClipSums*>& training, int s) {
+    double worst = std::numeric_limits<double>::infinity();
+    for (const ClipSums* c : training) {
+      const AccuracyFigures f = summarize(c->settings[size_t(s)]);
+      AccuracyFigures b;
+      std::string between;
+      if (!at_jitter(front_of(grid, c->settings, baseline), f.jitter_deg_s2, &b, &between))
+        return -std::numeric_limits<double>::infinity();
+      double margin = 100.0 * (1.0 - f.error_deg[kAll] / b.error_deg[kAll]) - kGoalPct;
+      if (raw >= 0) {
+        const double input = summarize(c->settings[size_t(raw)]).error_deg[kAll];
+        margin = std::min(margin, 100.0 * (1.0 - f.error_deg[kAll] / input));
+      }
+      worst = std::min(worst, margin);
+    }
+    return worst;
+  };
+}
+
+void count_goals(const HeldOutClip& row, HeldOutResult* r) {
+  const bool ok = row.causal.available;
+  r->causal_goal += ok && row.causal.gain_pct >= kGoalPct ? 1 : 0;
+  r->smoother_goal += row.smoother.available && row.smoother.gain_pct >= kGoalPct ? 1 : 0;
+  r->not_worse_than_input +=
+      ok && row.causal.ours.error_deg[kAll] <= row.input.error_deg[kAll] ? 1 : 0;
+  r->start_goal += ok && row.causal.ours.start_recovery_frames <= kStartGoalFrames ? 1 : 0;
+  r->no_45 += ok && row.causal.ours.worst_where_input_ok_deg <= kWorstGoalDeg ? 1 : 0;
+}
+
+std::string joint_name(const std::vector<std::string>& names, const HeldOutFigure& causal) {
+  const int j = causal.ours.worst_joint;
+  return causal.available && j >= 0 && size_t(j) < names.size() ? names[size_t(j)] : "";
+}
+
 }  // namespace
 
 HeldOutResult held_out_figures(const std::vector<FilterSetting>& grid,
@@ -56,52 +95,31 @@ HeldOutResult held_out_figures(const std::vector<FilterSetting>& grid,
                                const std::vector<std::string>& joint_names) {
   HeldOutResult r;
   const std::vector<int> subjects = subjects_of(clips);
-  const Rival rivals[3] = {{Family::kOurs, Family::kOneEuro},
-                           {Family::kOursSmoother, Family::kButterworth},
-                           {Family::kOursGyro, Family::kOneEuro}};
-  const int raw = members(grid, Family::kRaw).empty() ? -1 : members(grid, Family::kRaw)[0];
-  // choice[rival][subject]: the setting chosen without that subject's clips.
-  std::map<int, int> choice[3];
-  for (int k = 0; k < 3; ++k) {
+  constexpr int kRivals = 3;
+  const Rival rivals[kRivals] = {{Family::kOurs, Family::kOneEuro},
+                                 {Family::kOursSmoother, Family::kButterworth},
+                                 {Family::kOursGyro, Family::kOneEuro}};
+  const std::vector<int> raws = members(grid, Family::kRaw);
+  const int raw = raws.empty() ? -1 : raws[0];
+  // choice[rival][subject]: the setting chosen without that subject's clips (-1: none).
+  std::map<int, int> choice[kRivals];
+  for (int k = 0; k < kRivals; ++k) {
     const std::vector<int> candidates = members(grid, rivals[k].ours);
-    const std::vector<int> baseline = members(grid, rivals[k].baseline);
-    // The goals are the criterion, on every clip: each training clip's margin is the lesser of
-    // its gain over the baseline at equal jitter beyond kGoalPct and its error below the input
-    // (both in percent); the setting whose worst training clip has the largest margin wins.
-    const SettingScore score = [&](const std::vector<const ClipSums*>& training, int s) {
-      double worst = std::numeric_limits<double>::infinity();
-      for (const ClipSums* c : training) {
-        const AccuracyFigures f = summarize(c->settings[size_t(s)]);
-        AccuracyFigures b;
-        std::string between;
-        if (!at_jitter(front_of(grid, c->settings, baseline), f.jitter_deg_s2, &b, &between))
-          return -std::numeric_limits<double>::infinity();
-        double margin = 100.0 * (1.0 - f.error_deg[kAll] / b.error_deg[kAll]) - kGoalPct;
-        if (raw >= 0) {
-          const double input = summarize(c->settings[size_t(raw)]).error_deg[kAll];
-          margin = std::min(margin, 100.0 * (1.0 - f.error_deg[kAll] / input));
-        }
-        worst = std::min(worst, margin);
-      }
-      return worst;
-    };
+    const SettingScore score = goal_margin(grid, members(grid, rivals[k].baseline), raw);
     for (int subject : subjects)
       choice[k][subject] =
           candidates.empty() ? -1 : choose_leaving_out(clips, subject, candidates, score);
   }
   // Each clip with its subject's choices; the pooled row sums them.
-  std::vector<AccuracySums> pooled_ours[3];
-  for (auto& p : pooled_ours) p.assign(1, AccuracySums{});
-  bool pooled_ok[3] = {true, true, true};
-  std::string pooled_params[3];
-  const std::vector<AccuracySums> all = pool_clips(clips, [](const ClipSums&) { return true; });
+  AccuracySums pooled_ours[kRivals];
+  bool pooled_ok[kRivals] = {true, true, true};
   for (const ClipSums& c : clips) {
     HeldOutClip row;
     row.clip = c.clip;
     row.subject = c.subject;
     if (raw >= 0) row.input = summarize(c.settings[size_t(raw)]);
-    HeldOutFigure* figures[3] = {&row.causal, &row.smoother, &row.gyro};
-    for (int k = 0; k < 3; ++k) {
+    HeldOutFigure* figures[kRivals] = {&row.causal, &row.smoother, &row.gyro};
+    for (int k = 0; k < kRivals; ++k) {
       const int s = choice[k][c.subject];
       if (s < 0) {
         pooled_ok[k] = false;
@@ -110,40 +128,28 @@ HeldOutResult held_out_figures(const std::vector<FilterSetting>& grid,
       *figures[k] = compare(summarize(c.settings[size_t(s)]),
                             front_of(grid, c.settings, members(grid, rivals[k].baseline)),
                             grid[size_t(s)].params);
-      pooled_ours[k][0].add(c.settings[size_t(s)]);
+      pooled_ours[k].add(c.settings[size_t(s)]);
     }
-    const int wj = row.causal.ours.worst_joint;
-    if (wj >= 0 && size_t(wj) < joint_names.size()) row.worst_joint = joint_names[size_t(wj)];
-    r.causal_goal += row.causal.available && row.causal.gain_pct >= kGoalPct ? 1 : 0;
-    r.smoother_goal += row.smoother.available && row.smoother.gain_pct >= kGoalPct ? 1 : 0;
-    r.not_worse_than_input +=
-        row.causal.available && row.causal.ours.error_deg[kAll] <= row.input.error_deg[kAll] ? 1
-                                                                                             : 0;
-    r.start_goal +=
-        row.causal.available && row.causal.ours.start_recovery_frames <= kStartGoalFrames ? 1 : 0;
-    r.no_45 +=
-        row.causal.available && row.causal.ours.worst_where_input_ok_deg <= kWorstGoalDeg ? 1 : 0;
+    row.worst_joint = joint_name(joint_names, row.causal);
+    count_goals(row, &r);
     r.clips.push_back(row);
   }
-  for (int subject : subjects) {
-    for (int k = 0; k < 3; ++k) {
-      const int s = choice[k][subject];
-      if (!pooled_params[k].empty()) pooled_params[k] += "; ";
-      pooled_params[k] += "subject " + std::to_string(subject) + ": " +
-                          (s < 0 ? std::string("none") : grid[size_t(s)].params);
-    }
-  }
   r.pooled.clip = "all clips";
-  if (raw >= 0) r.pooled.input = summarize(all[size_t(raw)]);
-  HeldOutFigure* figures[3] = {&r.pooled.causal, &r.pooled.smoother, &r.pooled.gyro};
-  for (int k = 0; k < 3; ++k)
-    if (pooled_ok[k] && !clips.empty())
-      *figures[k] =
-          compare(summarize(pooled_ours[k][0]),
-                  front_of(grid, all, members(grid, rivals[k].baseline)), pooled_params[k]);
-  const int wj = r.pooled.causal.ours.worst_joint;
-  if (r.pooled.causal.available && wj >= 0 && size_t(wj) < joint_names.size())
-    r.pooled.worst_joint = joint_names[size_t(wj)];
+  const std::vector<AccuracySums> all = pool_clips(clips, [](const ClipSums&) { return true; });
+  if (raw >= 0 && !all.empty()) r.pooled.input = summarize(all[size_t(raw)]);
+  HeldOutFigure* figures[kRivals] = {&r.pooled.causal, &r.pooled.smoother, &r.pooled.gyro};
+  for (int k = 0; k < kRivals; ++k) {
+    if (!pooled_ok[k] || clips.empty()) continue;
+    std::string params;
+    for (int subject : subjects) {
+      const int s = choice[k][subject];
+      params += (params.empty() ? "" : "; ") + std::string("subject ") + std::to_string(subject) +
+                ": " + grid[size_t(s)].params;
+    }
+    *figures[k] = compare(summarize(pooled_ours[k]),
+                          front_of(grid, all, members(grid, rivals[k].baseline)), params);
+  }
+  r.pooled.worst_joint = joint_name(joint_names, r.pooled.causal);
   return r;
 }
 

@@ -7,7 +7,7 @@
 //   allowed axes; zero where it has fewer),
 //   CRC-32C u32.
 // decode_calibration never reads outside its input and accepts only finite, unit values (within
-// kUnitTolerance, as BodyModel::validate does).
+// kUnitTolerance, as BodyModel::validate does) and a zero reserved byte.
 #pragma once
 
 #include <cstddef>
@@ -103,7 +103,7 @@ inline RecordStatus decode_calibration(protocol::ConstByteSpan in, uint32_t topo
   if (r.u32() != kCalibrationMagic) return RecordStatus::kBadMagic;
   if (r.u16() != kCalibrationVersion) return RecordStatus::kUnsupportedVersion;
   const uint8_t count = r.u8();
-  r.u8();
+  const uint8_t reserved = r.u8();
   const uint32_t hash = r.u32();
   if (count > kMaxSegments || in.size() < calibration_record_size(count))
     return RecordStatus::kTooShort;
@@ -111,6 +111,9 @@ inline RecordStatus decode_calibration(protocol::ConstByteSpan in, uint32_t topo
   if (protocol::crc32c(in.first(body)) != protocol::wire::load_u32_le(in.data() + body))
     return RecordStatus::kBadCrc;
   if (hash != topology_hash) return RecordStatus::kOtherTopology;
+  // Version 1 writes 0 there; anything else is not a record this decoder wrote (found by
+  // fuzz_calibration_record: it was accepted and re-encoded differently).
+  if (reserved != 0) return RecordStatus::kBadValue;
   CalibrationRecord rec;
   rec.topology_hash = hash;
   rec.count = count;
