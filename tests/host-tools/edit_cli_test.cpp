@@ -302,6 +302,39 @@ TEST(EditCli, BadUsageExitsWith2) {
   EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
 }
 
+// Numbers that parse but that the run cannot use are refused up front, naming the option
+// (issue 22: 1e39 overflowed the float uncertainty and exited 1 after the run, 1e20 of process
+// noise exited 0 with output 100 degrees off, a seed of 0.5 or 1e300 became 0, --at 1e300 frame
+// -2147483648, a negative --length or --noise-deg was taken).
+TEST(EditCli, NumbersOutsideWhatTheRunCanUseExitWith2NamingTheOption) {
+  const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
+  const std::pair<const char*, const char*> bad[] = {
+      {"--uncertainty 1e39", "--uncertainty"},
+      {"--position-uncertainty 1e300", "--position-uncertainty"},
+      {"--process-noise 1e20", "--process-noise"},
+      {"--weight -1", "--weight"},
+      {"--noise-deg -1", "--noise-deg"},
+      {"--sensor-noise 91", "--sensor-noise"},
+      {"--seed 0.5", "--seed"},
+      {"--seed 1e300", "--seed"},
+      {"--seed -1", "--seed"},
+      {"--transition IN --at 1e300", "--at"},
+      {"--transition IN --at 10 --length -5", "--length"}};
+  for (const auto& [args, option] : bad) {
+    std::string a = args;
+    const size_t at = a.find("IN");
+    if (at != std::string::npos) a.replace(at, 2, in);
+    const CliRun r = run_cli("edit " + in + " -o " + temp_path("never.bvh") + " " + a);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(std::string("option ") + option), std::string::npos)
+        << args << ": " << r.output;
+  }
+  EXPECT_EQ(run_cli("edit " + in + " -o " + temp_path("seeded.bvh") +
+                    " --noise-deg 1 --seed 18446744073709551615 --uncertainty 100")
+                .exit_code,
+            0);
+}
+
 TEST(BenchCli, EstimatorBenchmarkPrintsOneJsonObjectWithEveryVariant) {
   const CliRun r = run_cli("bench estimator --json --frames 50");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace suitkf::cli {
@@ -38,6 +39,35 @@ bool Args::to_double(const std::string& name, const std::string& text, double* o
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end == nullptr || *end != '\0' || errno != 0 || !std::isfinite(v)) {
     *error = "option " + name + ": '" + text + "' is not a number";
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+bool Args::to_double_in(const std::string& name, const std::string& text, double lo, double hi,
+                        double* out, std::string* error) {
+  double v = 0;
+  if (!to_double(name, text, &v, error)) return false;
+  if (v < lo || v > hi) {
+    char range[96];
+    std::snprintf(range, sizeof range, "%g to %g", lo, hi);
+    *error = "option " + name + ": '" + text + "' is outside " + range;
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+bool Args::to_whole(const std::string& name, const std::string& text, unsigned long long max,
+                    unsigned long long* out, std::string* error) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno != 0 || v > max) {
+    *error = "option " + name + ": '" + text + "' is not a whole number from 0 to " +
+             std::to_string(max);
     return false;
   }
   *out = v;

@@ -18,6 +18,14 @@ class Args {
   // Parses a taken value as a number; false with *error naming the option on failure.
   static bool to_double(const std::string& name, const std::string& text, double* out,
                         std::string* error);
+  // The same within [lo, hi]: a number the float settings hold and the run can use (issue 22:
+  // 1e39 overflowed a float, 1e20 of process noise ran and exited 0).
+  static bool to_double_in(const std::string& name, const std::string& text, double lo, double hi,
+                           double* out, std::string* error);
+  // A whole number in [0, max], digits only (no sign, fraction or exponent: 0.5 and 1e300 are
+  // refused, not rounded).
+  static bool to_whole(const std::string& name, const std::string& text, unsigned long long max,
+                       unsigned long long* out, std::string* error);
   // What is left once options are taken: positionals, or an unknown option as an error.
   bool positionals(std::vector<std::string>* out, std::string* error) const;
 

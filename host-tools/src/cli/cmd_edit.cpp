@@ -72,6 +72,11 @@ constexpr const char* kEditUsage =
     "  --quiet             no progress bar (it is off anyway when stderr is not a terminal)\n";
 
 constexpr float kPositionVariancePerUncertaintyM2 = 0.01f;
+// The options' ranges (issue 22): what the float settings hold and the filter can use.
+constexpr double kMaxUncertainty = 100;            // per quaternion component
+constexpr double kMaxPositionUncertaintyM2 = 1e6;  // (1 km)^2
+constexpr double kMaxWeight = 1e6;
+constexpr unsigned long long kMaxFrameNumber = 100000000;  // 9 days at 120 Hz, fits an int
 
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "suitkf edit: %s\n", message.c_str());
@@ -260,51 +265,53 @@ int run_edit(int argc, char** argv) {
   edit::ClipFilterOptions options;
   double value = 0;
   if (sensor_noise) {
-    if (!Args::to_double("--sensor-noise", *sensor_noise, &value, &error))
+    if (!Args::to_double_in("--sensor-noise", *sensor_noise, 0, 90, &value, &error))
       return usage_error(error);
-    if (value < 0 || value > 90) return usage_error("--sensor-noise must be 0..90 degrees");
     options.settings = sensor_noise_settings(float(value), options.settings);
   }
   if (joint_noise) {
     if (sensor_noise) return usage_error("--sensor-noise and --joint-noise exclude each other");
-    if (!Args::to_double("--joint-noise", *joint_noise, &value, &error)) return usage_error(error);
-    if (value < 0 || value > 90) return usage_error("--joint-noise must be 0..90 degrees");
+    if (!Args::to_double_in("--joint-noise", *joint_noise, 0, 90, &value, &error))
+      return usage_error(error);
     options.settings = joint_noise_settings(float(value), options.settings);
   }
   if (uncertainty) {
-    if (!Args::to_double("--uncertainty", *uncertainty, &value, &error)) return usage_error(error);
-    if (value < 0) return usage_error("--uncertainty must be >= 0");
+    // A quaternion component's variance: beyond 100 the filter holds its first sample.
+    if (!Args::to_double_in("--uncertainty", *uncertainty, 0, kMaxUncertainty, &value, &error))
+      return usage_error(error);
     options.settings.measurement_uncertainty = float(value);
   }
   // One knob for the whole skeleton by default: 1 unit of uncertainty is (0.1 m)^2 at the root.
   options.settings.position_uncertainty_m2 =
       options.settings.measurement_uncertainty * kPositionVariancePerUncertaintyM2;
   if (position_uncertainty) {
-    if (!Args::to_double("--position-uncertainty", *position_uncertainty, &value, &error))
+    if (!Args::to_double_in("--position-uncertainty", *position_uncertainty, 0,
+                            kMaxPositionUncertaintyM2, &value, &error))
       return usage_error(error);
-    if (value < 0) return usage_error("--position-uncertainty must be >= 0");
     options.settings.position_uncertainty_m2 = float(value);
   }
   if (process_noise) {
-    if (!Args::to_double("--process-noise", *process_noise, &value, &error))
+    // (rad/frame)^2 per frame: the filter clamps a step to 1 rad, so more than 1 means nothing.
+    if (!Args::to_double_in("--process-noise", *process_noise, 0, 1, &value, &error))
       return usage_error(error);
-    if (value < 0) return usage_error("--process-noise must be >= 0");
     options.settings.process_noise_rate = float(value);
   }
-  double sigma_deg = 0, seed_value = 1;
-  if (noise_deg && !Args::to_double("--noise-deg", *noise_deg, &sigma_deg, &error))
+  double sigma_deg = 0;
+  unsigned long long seed_value = 1;
+  if (noise_deg && !Args::to_double_in("--noise-deg", *noise_deg, 0, 90, &sigma_deg, &error))
     return usage_error(error);
-  if (seed && !Args::to_double("--seed", *seed, &seed_value, &error)) return usage_error(error);
+  if (seed && !Args::to_whole("--seed", *seed, ~0ull, &seed_value, &error))
+    return usage_error(error);
 
   const std::string& in_path = positional[0];
   bvh::ParseResult parsed;
   if (!load_input(in_path, &parsed.clip, &options.units)) return 2;
   std::optional<std::pair<int, int>> transition_frames;  // at, length
   if (transition) {
-    double at_frame = -1, frames = 0;
+    unsigned long long at_frame = 0, frames = 0;
     if (!at) return usage_error("--transition needs --at FRAME");
-    if (!Args::to_double("--at", *at, &at_frame, &error) ||
-        (length && !Args::to_double("--length", *length, &frames, &error)))
+    if (!Args::to_whole("--at", *at, kMaxFrameNumber, &at_frame, &error) ||
+        (length && !Args::to_whole("--length", *length, kMaxFrameNumber, &frames, &error)))
       return usage_error(error);
     const bvh::ParseResult inserted = bvh::read_file(*transition);
     if (!inserted.ok()) {
@@ -340,8 +347,8 @@ int run_edit(int argc, char** argv) {
     return usage_error("--constraint-stage takes output or filter");
   }
   if (weight) {
-    if (!Args::to_double("--weight", *weight, &value, &error)) return usage_error(error);
-    if (value < 0) return usage_error("--weight must be >= 0");
+    if (!Args::to_double_in("--weight", *weight, 0, kMaxWeight, &value, &error))
+      return usage_error(error);
     options.constraint_settings.weight = float(value);
   }
   if (contact && *contact != "auto" && *contact != "off")
