@@ -55,7 +55,6 @@ void AccuracySums::add(const AccuracySums& o) {
   sq_accel += o.sq_accel, n_accel += o.n_accel;
   sq_dof += o.sq_dof, n_dof += o.n_dof;
   range_violations += o.range_violations, joint_frames += o.joint_frames;
-  skipped += o.skipped;
   skate_sum += o.skate_sum, skate_clips += o.skate_clips;
   for (size_t k = 0; k < xcov.size() && k < o.xcov.size(); ++k) xcov[k] += o.xcov[k];
   if (sq_joint.size() < o.sq_joint.size()) {
@@ -99,10 +98,7 @@ AccuracySums measure(const metrics::QuatSeq& local, const metrics::QuatSeq* trut
     double input_sq = 0, input_n = 0;
     for (size_t f = 0; f < frames; ++f)
       for (int j = 0; j < n; ++j) {
-        if (with_skip && (*skip)[f * n + j]) {
-          s.skipped += 1;
-          continue;
-        }
+        if (with_skip && (*skip)[f * n + j]) continue;
         const double e = angle_between_rad(local[f * n + j], (*truth)[f * n + j]);
         for (int g : {int(kAll), int(joint_group(names[j]))}) {
           s.sq_error[g] += e * e;

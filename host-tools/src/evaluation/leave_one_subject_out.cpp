@@ -7,13 +7,10 @@ namespace suitkf::evaluation {
 
 std::vector<AccuracySums> pool_clips(const std::vector<ClipSums>& clips,
                                      const std::function<bool(const ClipSums&)>& keep) {
-  std::vector<AccuracySums> pooled;
-  for (const ClipSums& c : clips) {
-    if (!keep(c)) continue;
-    if (pooled.size() < c.settings.size()) pooled.resize(c.settings.size());
-    for (size_t s = 0; s < c.settings.size(); ++s) pooled[s].add(c.settings[s]);
-  }
-  return pooled;
+  std::vector<const ClipSums*> kept;
+  for (const ClipSums& c : clips)
+    if (keep(c)) kept.push_back(&c);
+  return pool_clips(kept);
 }
 
 std::vector<int> subjects_of(const std::vector<ClipSums>& clips) {

@@ -282,7 +282,10 @@ class SkeletonFilter {
     jump_checked_ = false;
     discontinuity_ = false;
     for (int i = 0; i < count(); ++i) step_segment(i, in.sensors[i], sampled, state_world);
+    // The frame's question ends with it: step_segment_with_parent (the smoother's segment-major
+    // pass) has no frame to ask about.
     frame_in_ = nullptr;
+    discontinuity_ = false;
     step_translation(in);
   }
 

@@ -43,7 +43,6 @@ struct AccuracySums {
   double worst_where_input_ok_rad = 0;
   double start_recovery_frames = 0;
   bool has_input = false;
-  double skipped = 0;  // joint-frames left out of the error (the capture's glitches)
   void add(const AccuracySums& o);
 };
 
