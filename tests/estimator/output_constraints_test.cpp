@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "suitkf/estimator/device_defaults.hpp"
@@ -124,6 +125,9 @@ Quat<double> noisy(const Quat<double>& q, double noise_deg, std::mt19937* rng) {
 
 struct HingeRun {
   double joint_error_deg = 0;  // RMS of the published joint rotation against the truth
+  double root_error_deg = 0;   // RMS of the published global orientations against the truth
+  double child_error_deg = 0;
+  double off_axis_deg = 0;  // RMS of the published joint rotation off the true axis
   std::vector<Vec7<double>> child_states;
 };
 
@@ -137,7 +141,7 @@ HingeRun run_hinge(const Vec3<double>& true_axis, const Vec3<double>& table_axis
   EXPECT_EQ(f.configure(&body.model, settings, constraints ? &table : nullptr), Status::kOk);
   std::mt19937 rng(11);
   HingeRun out;
-  double sum = 0;
+  double sum = 0, root_sum = 0, child_sum = 0, off_sum = 0;
   const int frames = 1000;
   for (int k = 0; k < frames; ++k) {
     const double t = k / 100.0;
@@ -153,10 +157,25 @@ HingeRun run_hinge(const Vec3<double>& true_axis, const Vec3<double>& table_axis
     f.step(in);
     const Quat<double> q = f.q_parent_segment(1).template cast<double>();
     const double e = angle_between_rad(q, joint);
-    if (k >= 50) sum += e * e;
+    const Quat<double> world_root = f.q_world_segment(0).template cast<double>();
+    const Quat<double> world_child = f.q_world_segment(1).template cast<double>();
+    const double e_root = angle_between_rad(world_root, root);
+    const double e_child = angle_between_rad(world_child, multiply(root, joint));
+    const Vec3<double> w = rotation_vector(q);
+    const Vec3<double> n = true_axis.normalized();
+    const double off = (w - w.dot(n) * n).norm();
+    if (k >= 50) {
+      sum += e * e;
+      root_sum += e_root * e_root;
+      child_sum += e_child * e_child;
+      off_sum += off * off;
+    }
     out.child_states.push_back(f.rotation_filter(1).state().template cast<double>());
   }
   out.joint_error_deg = std::sqrt(sum / (frames - 50)) / kDeg;
+  out.root_error_deg = std::sqrt(root_sum / (frames - 50)) / kDeg;
+  out.child_error_deg = std::sqrt(child_sum / (frames - 50)) / kDeg;
+  out.off_axis_deg = std::sqrt(off_sum / (frames - 50)) / kDeg;
   return out;
 }
 
@@ -206,6 +225,37 @@ TEST(OutputConstraints, AHingeTable20DegreesOffTheWearersAxisCostsNothingWhereTh
   RecordProperty("free_deg", std::to_string(free));
   RecordProperty("on_output_deg", std::to_string(on));
   RecordProperty("fed_back_deg", std::to_string(fed_back));
+}
+
+// The hinge's rows remove both sensors' noise off the axis; shared with the parent (the worn
+// suit's default), each global orientation keeps half of it instead of the child taking the
+// parent's. The joint's rotation is the same either way. (The child's error is mostly its
+// flexion's lag, which no row changes.)
+TEST(OutputConstraints, AHingeSharesItsCorrectionWithItsParentAndBothOrientationsGain) {
+  const Vec3<double> axis(1, 0, 0);
+  ConstraintSettings child_only = worn_suit_constraint_settings();
+  child_only.share_with_parent = false;
+  const ConstraintSettings shared = worn_suit_constraint_settings();
+  ASSERT_TRUE(shared.share_with_parent);
+  const HingeRun free = run_hinge<double>(axis, axis, false, worn(), shared);
+  const HingeRun one = run_hinge<double>(axis, axis, true, worn(), child_only);
+  const HingeRun both = run_hinge<double>(axis, axis, true, worn(), shared);
+  EXPECT_EQ(one.root_error_deg, free.root_error_deg);  // the child alone moves
+  EXPECT_LT(both.root_error_deg, 0.95 * free.root_error_deg)
+      << both.root_error_deg << " vs " << free.root_error_deg;
+  EXPECT_LT(both.child_error_deg, one.child_error_deg)
+      << both.child_error_deg << " vs " << one.child_error_deg;
+  EXPECT_NEAR(both.joint_error_deg, one.joint_error_deg, 0.02 * one.joint_error_deg);
+  EXPECT_NEAR(both.off_axis_deg, one.off_axis_deg, 0.02 * one.off_axis_deg + 0.01);
+  EXPECT_LT(both.off_axis_deg, 0.5 * free.off_axis_deg);
+  for (const HingeRun* r : {&free, &one, &both})
+    std::printf("root %.3f child %.3f joint %.3f off-axis %.3f deg\n", r->root_error_deg,
+                r->child_error_deg, r->joint_error_deg, r->off_axis_deg);
+  // Float and fixed point split as double does.
+  const double f = run_hinge<float>(axis, axis, true, worn(), shared).root_error_deg;
+  const double x = run_hinge<Fixed32>(axis, axis, true, worn(), shared).root_error_deg;
+  EXPECT_NEAR(f, both.root_error_deg, 0.01 * both.root_error_deg);
+  EXPECT_NEAR(x, both.root_error_deg, 0.1 * both.root_error_deg);
 }
 
 TEST(OutputConstraints, FloatAndFixedPointFollowDouble) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -214,6 +215,76 @@ FrameInput<double, 4> turned(FrameInput<double, 4> in, double deg) {
 // The gate's own tests take the child's measurement against the parent's estimate: against the
 // parent's sample (sensor_noise_settings) the variance is the two sensors' and the gate is sqrt(2)
 // wider, past the 25-degree spike at these settings.
+// A root and its child swinging fast (1 rad amplitude at 2 Hz about changing axes: up to about
+// 12 rad/s each), sampled at 100 Hz without orientation noise; each sensor's gyro is what a
+// strapdown integration delivers, the mean rate over the step ending at the sample,
+// log(q(t - dt)^-1 q(t)) / dt in the sensor's frame.
+struct FastSwing {
+  static Quat<double> root(double t) {
+    return rotation_increment<double>(
+        Vec3<double>(std::sin(12.6 * t), 0.6 * std::cos(12.6 * t), 0.3 * std::sin(6.3 * t)));
+  }
+  static Quat<double> joint(double t) {
+    return rotation_increment<double>(
+        Vec3<double>(0.4 * std::cos(12.6 * t + 1), std::sin(12.6 * t + 0.5), 0.2));
+  }
+  static Vec3<double> mean_rate(const Quat<double>& before, const Quat<double>& now, double dt) {
+    return rotation_vector(multiply(conjugate(before), now)) / dt;
+  }
+  static FrameInput<double, 4> frame(int k, double dt) {
+    const double t = k * dt;
+    FrameInput<double, 4> in;
+    const Quat<double> child = multiply(root(t), joint(t));
+    const Quat<double> child_before = multiply(root(t - dt), joint(t - dt));
+    in.sensors[0].q_world_sensor = root(t);
+    in.sensors[1].q_world_sensor = child;
+    in.sensors[0].rate_sensor_rad_s = mean_rate(root(t - dt), root(t), dt);
+    in.sensors[1].rate_sensor_rad_s = mean_rate(child_before, child, dt);
+    in.sensors[0].flags = in.sensors[1].flags = kHasOrientation | kHasRate;
+    return in;
+  }
+};
+
+// RMS error (deg) of the child's joint rotation after the first second.
+template <class S>
+double fast_swing_joint_error_deg(bool interval_mean) {
+  TwoSegments body;
+  SkeletonFilter<S, 4> f;
+  FilterSettings settings = sensor_noise_settings(2.0f);
+  settings.rate_hz = 100;
+  settings.gyro_noise_rad_s = 0.02f;
+  settings.gyro_interval_mean = interval_mean;
+  EXPECT_EQ(f.configure(&body.model, settings), Status::kOk);
+  double sum = 0;
+  int n = 0;
+  for (int k = 0; k < 300; ++k) {
+    f.step(frame_as<S>(FastSwing::frame(k, 0.01)));
+    if (k < 100) continue;
+    const Quat<double> joint = f.q_parent_segment(1).template cast<double>();
+    const double e = angle_between_rad(joint, FastSwing::joint(k * 0.01));
+    sum += e * e;
+    ++n;
+  }
+  return std::sqrt(sum / n) * 180 / 3.14159265358979;
+}
+
+TEST(SkeletonFilter, AStrapdownGyroIsTheStepsRateAndItsRotationsCompose) {
+  const double instant = fast_swing_joint_error_deg<double>(false);
+  const double mean = fast_swing_joint_error_deg<double>(true);
+  std::printf(
+      "fast swing, joint error: gyro as the instant's rate %.3f deg, as the step's "
+      "mean %.3f deg\n",
+      instant, mean);
+  EXPECT_LT(mean, 0.05 * instant);
+  EXPECT_LT(mean, 0.3);
+  EXPECT_NEAR(fast_swing_joint_error_deg<float>(true), mean, 0.05);
+  // Fixed point follows, less closely: with the gyro the quaternion's covariance settles within
+  // a few Q7.24 steps (the precision limit of docs/results.md and issue 18).
+  const double fixed = fast_swing_joint_error_deg<Fixed32>(true);
+  std::printf("fixed point, as the step's mean: %.3f deg\n", fixed);
+  EXPECT_LT(fixed, 0.1 * instant);
+}
+
 FilterSettings gated_settings() {
   FilterSettings s = sensor_noise_settings(1.0f);
   s.rate_hz = 100;

@@ -61,8 +61,7 @@ ClipFilterOptions worn_options(const bvh::Clip& clip) {
   o.settings.rate_hz = float(1.0 / clip.frame_time_s);
   o.settings.constraint_stage = ConstraintStage::kOnOutput;
   o.constraints = true;
-  o.constraint_settings = worn_suit_constraint_settings();
-  o.constraint_settings.ball_joint_ranges = true;
+  o.constraint_settings = output_stage_constraint_settings();  // suitkf edit's
   return o;
 }
 

@@ -28,6 +28,7 @@ class DenseRotationFilter {
   void predict(const RotationNoise<S>& noise, S dt);
   void update_quaternion(const Quat<S>& z, S r);
   void update_rate(const Vec3<S>& z, S r);
+  void update_step_rate(const Vec3<S>& z, S r) { update_rate_components(z, r); }
   void update_quaternion_and_rate(const Quat<S>& z, S r, const Vec3<S>& z_rate, S r_rate) {
     update_quaternion_components(z, r);
     update_rate_components(z_rate, r_rate);

@@ -56,6 +56,11 @@ ConstraintSettings output_stage_constraint_settings() {
   // reason to drop them is its unsensed spine and neck segments).
   ConstraintSettings c = worn_suit_constraint_settings();
   c.ball_joint_ranges = true;
+  // A clip's error is not known to be the sensors' (independent per global orientation, where
+  // the worn suit splits a hinge's correction with the parent): optical capture's is each
+  // joint's own, which the child's correction alone removes (measured: sharing raised the
+  // fitted hinge's off-axis rotation 0.53 -> 0.71 deg on clip_axis_fit_test's walk).
+  c.share_with_parent = false;
   return c;
 }
 

@@ -77,15 +77,17 @@ bool run_device_bench(const DeviceBenchOptions& o, std::vector<DeviceRow>* rows,
             row.worst_joint = j.joint;
           }
         }
-        row.dof_raw_deg = defaults.figures.raw.dof_violation_deg;
-        row.dof_defaults_deg = defaults.figures.filtered.dof_violation_deg;
+        row.dof_raw_deg = defaults.figures.raw.suit_hinge_dof_violation_deg;
+        row.dof_defaults_deg = defaults.figures.filtered.suit_hinge_dof_violation_deg;
+        row.dof_clip_hinges_raw_deg = defaults.figures.raw.dof_violation_deg;
+        row.dof_clip_hinges_defaults_deg = defaults.figures.filtered.dof_violation_deg;
         row.frames_missed = missed(defaults) + missed(weight0);
         if (o.calibration) {
           SimResult calibrated;
           if (!simulate(o, clip, *board, gyro, -1.0f, &calibrated, error, true)) return false;
           row.calibrated = true;
           row.calibrated_deg = calibrated.figures.filtered_rms_deg;
-          row.dof_calibrated_deg = calibrated.figures.filtered.dof_violation_deg;
+          row.dof_calibrated_deg = calibrated.figures.filtered.suit_hinge_dof_violation_deg;
           for (const FunctionalJoint& j : calibrated.functional_joints)
             row.axis_error_max_deg = j.axis_error_deg < 0 || row.axis_error_max_deg < 0
                                          ? -1.0
@@ -118,7 +120,7 @@ std::string device_bench_table(const DeviceBenchOptions& o, const std::vector<De
                 "noise, seed %llu\njoint-angle RMS error (deg) over every sensed joint; 'w0': the "
                 "same loop with the constraint weight 0 (goals: defaults <= 0.95 w0, <= 0.75 raw "
                 "orientation-only, <= 0.5 raw with the gyro, no joint worse than raw, DOF <= 20 %% "
-                "of raw)\n",
+                "of raw; DOF: the off-axis rotation at the knees and elbows, deg)\n",
                 o.noise_deg, static_cast<unsigned long long>(o.seed));
   out += line;
   if (o.calibration) {
@@ -182,23 +184,25 @@ std::string device_bench_json(const DeviceBenchOptions& o, const std::vector<Dev
   for (size_t i = 0; i < rows.size(); ++i) {
     const DeviceRow& r = rows[i];
     const DeviceGoals g = device_goals(r);
-    std::snprintf(
-        buf, sizeof buf,
-        "%s{\"clip\": %s, \"board\": %s, \"gyro\": %s, \"raw_deg\": %.4f, "
-        "\"weight0_deg\": %.4f, \"defaults_deg\": %.4f, \"worst_joint\": %s, "
-        "\"worst_ratio\": %.4f, \"dof_raw_deg\": %.4f, \"dof_defaults_deg\": %.4f, "
-        "\"frames_missed\": %d, \"calibrated\": %s, \"calibrated_deg\": %.4f, "
-        "\"axis_error_max_deg\": %.4f, \"dof_calibrated_deg\": %.4f, \"goals\": "
-        "{\"constraints_pay\": %s, "
-        "\"beats_raw\": %s, \"no_joint_worse\": %s, \"dof\": %s, "
-        "\"calibrated_beats_raw\": %s, \"axes\": %s}}",
-        i ? ", " : "", json::json_string(r.clip).c_str(), json::json_string(r.board).c_str(),
-        r.gyro ? "true" : "false", r.raw_deg, r.weight0_deg, r.defaults_deg,
-        json::json_string(r.worst_joint).c_str(), r.worst_ratio, r.dof_raw_deg, r.dof_defaults_deg,
-        r.frames_missed, r.calibrated ? "true" : "false", r.calibrated_deg, r.axis_error_max_deg,
-        r.dof_calibrated_deg, g.constraints_pay ? "true" : "false", g.beats_raw ? "true" : "false",
-        g.no_joint_worse ? "true" : "false", g.dof ? "true" : "false",
-        g.calibrated_beats_raw ? "true" : "false", g.axes ? "true" : "false");
+    std::snprintf(buf, sizeof buf,
+                  "%s{\"clip\": %s, \"board\": %s, \"gyro\": %s, \"raw_deg\": %.4f, "
+                  "\"weight0_deg\": %.4f, \"defaults_deg\": %.4f, \"worst_joint\": %s, "
+                  "\"worst_ratio\": %.4f, \"dof_raw_deg\": %.4f, \"dof_defaults_deg\": %.4f, "
+                  "\"dof_clip_hinges_raw_deg\": %.4f, \"dof_clip_hinges_defaults_deg\": %.4f, "
+                  "\"frames_missed\": %d, \"calibrated\": %s, \"calibrated_deg\": %.4f, "
+                  "\"axis_error_max_deg\": %.4f, \"dof_calibrated_deg\": %.4f, \"goals\": "
+                  "{\"constraints_pay\": %s, "
+                  "\"beats_raw\": %s, \"no_joint_worse\": %s, \"dof\": %s, "
+                  "\"calibrated_beats_raw\": %s, \"axes\": %s}}",
+                  i ? ", " : "", json::json_string(r.clip).c_str(),
+                  json::json_string(r.board).c_str(), r.gyro ? "true" : "false", r.raw_deg,
+                  r.weight0_deg, r.defaults_deg, json::json_string(r.worst_joint).c_str(),
+                  r.worst_ratio, r.dof_raw_deg, r.dof_defaults_deg, r.dof_clip_hinges_raw_deg,
+                  r.dof_clip_hinges_defaults_deg, r.frames_missed, r.calibrated ? "true" : "false",
+                  r.calibrated_deg, r.axis_error_max_deg, r.dof_calibrated_deg,
+                  g.constraints_pay ? "true" : "false", g.beats_raw ? "true" : "false",
+                  g.no_joint_worse ? "true" : "false", g.dof ? "true" : "false",
+                  g.calibrated_beats_raw ? "true" : "false", g.axes ? "true" : "false");
     out += buf;
   }
   return out + "]}\n";

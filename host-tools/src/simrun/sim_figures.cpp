@@ -6,6 +6,7 @@
 
 #include "suitkf/bvh/bvh_pose.hpp"
 #include "suitkf/edit/clip_filter.hpp"
+#include "suitkf/estimator/topologies/suit23_joints.hpp"
 #include "suitkf/evaluation/accuracy_metrics.hpp"
 #include "suitkf/metrics/clip_rotations.hpp"
 #include "suitkf/metrics/foot_contact.hpp"
@@ -78,9 +79,21 @@ metrics::QuatSeq drop_frames(const metrics::QuatSeq& q, int joints, int first) {
   return metrics::QuatSeq(q.begin() + long(first) * joints, q.end());
 }
 
+// The clip's joint specs with every joint that is not a hinge of the suit too (suit23, the
+// retarget's topology) made a ball joint: constraint_figures counts hinges alone.
+std::vector<JointSpec> suit_hinges_only(std::vector<JointSpec> specs,
+                                        const sim::SuitRetarget& map) {
+  for (size_t j = 0; j < specs.size(); ++j) {
+    const int s = j < map.segment_of_clip_joint.size() ? map.segment_of_clip_joint[j] : -1;
+    if (s < 0 || topologies::kSuit23Joints[s].dof != 1) specs[j].dof = 3;
+  }
+  return specs;
+}
+
 MotionFigures motion_figures(const bvh::Clip& clip, const metrics::QuatSeq& angles,
                              const metrics::QuatSeq& truth_angles, int n,
                              const std::vector<JointSpec>& specs,
+                             const std::vector<JointSpec>& suit_hinge_specs,
                              const std::vector<metrics::FootContacts>& contacts, int first,
                              bool is_truth) {
   MotionFigures m;
@@ -88,9 +101,11 @@ MotionFigures motion_figures(const bvh::Clip& clip, const metrics::QuatSeq& angl
   m.jitter_deg_s2 = metrics::rms_angular_acceleration_deg_s2(angles, n, rate);
   m.lag_frames = is_truth ? 0.0 : lag_frames(truth_angles, angles, n);
   const int joints = static_cast<int>(clip.joints.size());
-  const metrics::ConstraintFigures c = metrics::constraint_figures(
-      drop_frames(metrics::clip_local_rotations(clip), joints, first), specs);
+  const metrics::QuatSeq local = drop_frames(metrics::clip_local_rotations(clip), joints, first);
+  const metrics::ConstraintFigures c = metrics::constraint_figures(local, specs);
   m.dof_violation_deg = c.dof_violation_rms_deg;
+  m.suit_hinge_dof_violation_deg =
+      metrics::constraint_figures(local, suit_hinge_specs).dof_violation_rms_deg;
   m.range_violation_pct = c.joint_frames > 0 ? 100.0 * c.range_violations / c.joint_frames : 0;
   m.foot_skate_m_s = metrics::foot_skate(clip, contacts, edit::ClipUnits{}.metres_per_unit);
   return m;
@@ -117,6 +132,7 @@ bool compute_figures(const bvh::Clip& truth, const bvh::Clip& raw, const bvh::Cl
     return false;
   }
   const std::vector<JointSpec> specs = evaluation::model_joints(*model);
+  const std::vector<JointSpec> suit_hinges = suit_hinges_only(specs, map);
   std::vector<metrics::FootContacts> contacts =
       metrics::detect_contacts(truth, metrics::default_foot_joints(truth));
   for (metrics::FootContacts& c : contacts) {
@@ -142,9 +158,9 @@ bool compute_figures(const bvh::Clip& truth, const bvh::Clip& raw, const bvh::Cl
   }
   s.raw_rms_deg = metrics::rms_angle_deg(r, t, n);
   s.filtered_rms_deg = metrics::rms_angle_deg(f, t, n);
-  s.truth = motion_figures(truth, t, t, n, specs, contacts, first_frame, true);
-  s.raw = motion_figures(raw, r, t, n, specs, contacts, first_frame, false);
-  s.filtered = motion_figures(filtered, f, t, n, specs, contacts, first_frame, false);
+  s.truth = motion_figures(truth, t, t, n, specs, suit_hinges, contacts, first_frame, true);
+  s.raw = motion_figures(raw, r, t, n, specs, suit_hinges, contacts, first_frame, false);
+  s.filtered = motion_figures(filtered, f, t, n, specs, suit_hinges, contacts, first_frame, false);
   *out = std::move(s);
   return true;
 }

@@ -137,6 +137,10 @@ std::string clip_json(const SimOptions& o, const SimResult& r) {
   j << "  \"dof_violation_deg\": "
     << three(f.truth.dof_violation_deg, f.raw.dof_violation_deg, f.filtered.dof_violation_deg)
     << ",\n";
+  j << "  \"knee_elbow_dof_violation_deg\": "
+    << three(f.truth.suit_hinge_dof_violation_deg, f.raw.suit_hinge_dof_violation_deg,
+             f.filtered.suit_hinge_dof_violation_deg)
+    << ",\n";
   j << "  \"range_violation_pct\": "
     << three(f.truth.range_violation_pct, f.raw.range_violation_pct, f.filtered.range_violation_pct)
     << ",\n";
@@ -248,6 +252,8 @@ std::string clip_table(const SimOptions& o, const SimResult& r) {
   row("lag (ms)", 0, f.raw.lag_frames * ms, f.filtered.lag_frames * ms, "%.1f");
   row("DOF violation, hinges (deg)", f.truth.dof_violation_deg, f.raw.dof_violation_deg,
       f.filtered.dof_violation_deg, "%.2f");
+  row("  at the knees and elbows (deg)", f.truth.suit_hinge_dof_violation_deg,
+      f.raw.suit_hinge_dof_violation_deg, f.filtered.suit_hinge_dof_violation_deg, "%.2f");
   row("range violations (%)", f.truth.range_violation_pct, f.raw.range_violation_pct,
       f.filtered.range_violation_pct, "%.2f");
   row("foot skate (m/s)", f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s,

@@ -29,6 +29,7 @@ constexpr float kWornSuitAdaptTimeS = 0.25f;
 constexpr FilterSettings worn_suit_filter_settings(float sensor_noise_deg) {
   FilterSettings s = sensor_noise_settings(sensor_noise_deg);
   s.constraint_stage = ConstraintStage::kOnOutput;
+  s.gyro_interval_mean = true;  // the suit's Xbus sensors: strapdown integrated rate of turn
   return s;
 }
 
@@ -41,6 +42,7 @@ constexpr ConstraintSettings worn_suit_constraint_settings() {
   c.gate = kWornSuitConstraintGate;
   c.adapt_time_s = kWornSuitAdaptTimeS;
   c.two_axis_hold_band = true;
+  c.share_with_parent = true;
   return c;
 }
 

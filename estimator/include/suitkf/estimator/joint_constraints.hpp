@@ -67,6 +67,11 @@ struct ConstraintSettings {
   // the two allowed angles alone. The exact Jacobian also widens the band, turning the joint about
   // its allowed axes, which on a joint whose axes are off the table's moves the real motion.
   bool two_axis_hold_band = false;
+  // With the constraints on the output: a joint whose parent is sensed, has no rows of its own
+  // and no other child shares its correction with that parent, in the ratio of their variances
+  // (SkeletonFilter::share_with_parent). The disagreement a hinge row removes is both sensors'
+  // noise; putting all of it on the child moves the parent's noise into the child's orientation.
+  bool share_with_parent = false;
 };
 
 // What the DOF and range rows of one joint met in the estimate before they acted: their squared
@@ -145,6 +150,7 @@ struct ConstraintWeights {
   S gate = S(0);        // 0: off
   S adapt_rate = S(0);  // 1 / adapt_time_s, 1/s (0: off)
   bool two_axis_hold_band = false;
+  bool share_with_parent = false;
 };
 
 template <class S>
@@ -162,6 +168,7 @@ ConstraintWeights<S> constraint_weights(const ConstraintSettings& c) {
   w.gate = S(c.gate);
   w.adapt_rate = c.adapt_time_s > 0.0f ? S(1.0f / c.adapt_time_s) : S(0);
   w.two_axis_hold_band = c.two_axis_hold_band;
+  w.share_with_parent = c.share_with_parent;
   return w;
 }
 

@@ -130,9 +130,12 @@ Quat<S> normalized(const Quat<S>& q) {
 }
 
 // The representative of the same rotation (q or -q) nearest to `reference`: a quaternion and its
-// negative are one rotation, so residuals must be taken against the nearer sign.
+// negative are one rotation, so residuals must be taken against the nearer sign. Always inlined:
+// gcc -O2 calls it out of line on the M4F, and the call's copies cost more than the sign flip
+// (887 of about 60,000 instructions per frame, suitkf bench firmware).
 template <class S>
-Quat<S> nearest_sign(const Quat<S>& q, const Quat<S>& reference) {
+__attribute__((always_inline)) inline Quat<S> nearest_sign(const Quat<S>& q,
+                                                           const Quat<S>& reference) {
   return q.dot(reference) < S(0) ? Quat<S>(-q) : q;
 }
 

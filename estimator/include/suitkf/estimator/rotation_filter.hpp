@@ -78,6 +78,10 @@ class RotationFilter {
     renormalise();
   }
 
+  // The same for the rate of the step to come (FilterSettings::gyro_interval_mean), before its
+  // predict: not renormalised, the step's quaternion update does that.
+  void update_step_rate(const Vec3<S>& z, S r) { update_rate_components(z, r); }
+
   // Both measurements of one sample, renormalising once.
   void update_quaternion_and_rate(const Quat<S>& z, S r, const Vec3<S>& z_rate, S r_rate) {
     update_quaternion_components(z, r);

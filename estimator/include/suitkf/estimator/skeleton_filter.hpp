@@ -103,6 +103,14 @@ struct FilterSettings {
   // the joint angle, the estimate's slow error once; the blend weighs the one against the other.
   bool parent_reference_blend = false;
   ConstraintStage constraint_stage = ConstraintStage::kInFilter;
+  // What a gyro sample is. False: the rate at the sample's instant, fused after the step's
+  // prediction. True: the mean rate over the step ending at the sample, what a sensor's strapdown
+  // integration delivers (Xsens' orientation increment dq over [previous, this sample), from
+  // which its rate of turn at the output rate follows; a decimated gyro is near it), and what
+  // the constant-velocity step needs: it updates Omega before the prediction. Taken as the
+  // instant's rate, it lags the motion by half a step and the prediction that uses the last
+  // step's rate by a whole one (docs/results.md: 9.5 ms and 1.2 deg on noise-free input).
+  bool gyro_interval_mean = false;
 };
 
 // Settings for a sensor of the stated white orientation noise (degrees, standard deviation per
@@ -229,6 +237,8 @@ class SkeletonFilter {
     parent_sample_ = settings.parent_sample_reference;
     on_output_ = settings.constraint_stage == ConstraintStage::kOnOutput;
     blend_ = settings.parent_sample_reference && settings.parent_reference_blend;
+    gyro_interval_mean_ = settings.gyro_interval_mean;
+    half_period_s_ = S(0.5f / settings.rate_hz);
     if (speed_on_) {
       const float w0 = settings.process_noise_speed_rad_s;
       inv_speed2_ = S(1.0f / (w0 * w0));
@@ -250,6 +260,14 @@ class SkeletonFilter {
       rotation_[i].reset(quat_identity<S>(), S(1), S(settings.initial_rate_variance));
       q_world_[i] = quat_identity<S>();
       rate_world_[i].setZero();
+    }
+    for (int i = 0; i < model->count; ++i) has_children_[i] = false;
+    for (int i = 0; i < model->count; ++i) {
+      const int16_t p = model->segments[i].parent;
+      int children = 0;
+      for (int k = 0; k < model->count; ++k) children += model->segments[k].parent == p ? 1 : 0;
+      only_child_of_sensed_[i] = p != kNoParent && children == 1 && model->segments[p].has_sensor;
+      if (p != kNoParent) has_children_[p] = true;
     }
     translation_initialized_ = false;
     translation_.reset(Vec3<S>::Zero(), S(1), S(1));
@@ -442,13 +460,16 @@ class SkeletonFilter {
     }
   }
 
+  // Whether the segment's joint has constraint rows that act this frame.
+  bool has_rows_now(int i) const {
+    return constraints_ != nullptr && reports_[i].initialized &&
+           has_output_rows(constraints_->axes[i], constraints_->weights[i]);
+  }
   // The segment's published parent-relative rotation: its state's, or with the constraints on the
   // output, its posterior's under them (output_constraints.hpp). `adapt`: this frame's rows
   // update the segment's model-error estimate (once per frame; not on a re-publication).
   Quat<S> published(int i, bool adapt = false) {
-    if (!on_output_ || constraints_ == nullptr || !reports_[i].initialized ||
-        !has_output_rows(constraints_->axes[i], constraints_->weights[i]))
-      return rotation_[i].quaternion();
+    if (!on_output_ || !has_rows_now(i)) return rotation_[i].quaternion();
     ConstraintAdaptation<S> scratch = adaptation_[i];
     return constrained_output(rotation_[i].quaternion(), quaternion_covariance_of<S>(rotation_[i]),
                               constraints_->axes[i], constraints_->weights[i], period_s_,
@@ -461,7 +482,8 @@ class SkeletonFilter {
     if (parent == kNoParent) {
       step_segment_impl(i, sample, quat_identity<S>(), Vec3<S>::Zero(), nullptr, S(0), &sampled[i]);
       state_world[i] = rotation_[i].quaternion();
-      if (on_output_) q_world_[i] = published(i, true);
+      moved_[i] = on_output_ && has_rows_now(i);
+      if (moved_[i]) q_world_[i] = published(i, true);
       return;
     }
     if (parent_sample_ && reports_[parent].status == SampleStatus::kUpdated) {
@@ -472,7 +494,64 @@ class SkeletonFilter {
                         &sampled[i]);
     }
     state_world[i] = q_world_[i];  // the state's: step_segment_impl composed it on state_world
-    if (on_output_) q_world_[i] = multiply(q_world_[parent], published(i, true));
+    moved_[i] = false;
+    if (!on_output_) return;
+    if (!has_rows_now(i)) {
+      // Published as its state unless a constraint moved the chain above it, which it follows.
+      if (moved_[parent]) {
+        q_world_[i] = multiply(q_world_[parent], rotation_[i].quaternion());
+        moved_[i] = true;
+      }
+      return;
+    }
+    // With share_with_parent the published orientations are each segment's own estimate, turned
+    // by its joints' shares: the rows act on the rotation from the published parent to this
+    // segment's estimate, a moved parent does not carry it along. Without, the rows act on the
+    // state's relative rotation and the segment follows its parent.
+    const bool own_estimate = moved_[parent] && constraints_->weights[i].share_with_parent;
+    const Quat<S> r = own_estimate ? multiply(conjugate(q_world_[parent]), state_world[i])
+                                   : rotation_[i].quaternion();
+    const Quat<S> constrained =
+        constrained_output(r, quaternion_covariance_of<S>(rotation_[i]), constraints_->axes[i],
+                           constraints_->weights[i], period_s_, &adaptation_[i]);
+    if (shares_with_parent(i, parent)) {
+      share_with_parent(i, parent, r, constrained);
+      moved_[parent] = true;
+    }
+    q_world_[i] = multiply(q_world_[parent], constrained);
+    moved_[i] = true;
+  }
+
+  // Whether segment i's constraint correction this frame is shared with its parent
+  // (ConstraintSettings::share_with_parent): both sampled this frame, the parent sensed, without
+  // rows of its own and without other children (whose published orientations were composed on
+  // the parent's already, or would follow its turn).
+  bool shares_with_parent(int i, int16_t parent) const {
+    if (!only_child_of_sensed_[i] || !constraints_->weights[i].share_with_parent) return false;
+    if (reports_[i].status != SampleStatus::kUpdated) return false;
+    if (reports_[parent].status != SampleStatus::kUpdated) return false;
+    return !has_output_rows(constraints_->axes[parent], constraints_->weights[parent]);
+  }
+
+  // The joint's rows moved the child's rotation r (relative to the published parent) to
+  // `constrained` = d r, d the correction in the parent's frame. Both orientations are estimates
+  // of their own sensors with independent errors, and the violation the rows removed is the sum
+  // of both: the least-squares split leaves the child the share v_child / (v_child + v_parent)
+  // of d and turns the parent's published orientation by the rest, backwards (x = rest^-1). The
+  // caller composes the child on the turned parent, so that the joint's relative rotation stays
+  // `constrained` exactly, whatever the split.
+  void share_with_parent(int i, int16_t parent, const Quat<S>& r, const Quat<S>& constrained) {
+    const S child_variance = rotation_[i].quaternion_variance();
+    const S total = child_variance + rotation_[parent].quaternion_variance();
+    if (!(total > S(0))) return;
+    Quat<S> d = multiply(constrained, conjugate(r));
+    if (d[0] < S(0)) d = -d;
+    // x = (1 - |u|^2 / 2, -u), u = (1 - share) d_v: unit to second order in the small angle.
+    const Vec3<S> u = d.template tail<3>() * (S(1) - child_variance / total);
+    Quat<S> x;
+    x[0] = S(1) - u.squaredNorm() * S(0.5f);
+    x.template tail<3>() = -u;
+    q_world_[parent] = multiply(q_world_[parent], x);
   }
 
  public:
@@ -496,6 +575,27 @@ class SkeletonFilter {
     SegmentFilter& f = rotation_[i];
     SegmentReport& report = reports_[i];
 
+    report.status = check(seg, sample);
+    const bool has_rate = report.status == SampleStatus::kUpdated && (sample.flags & kHasRate) &&
+                          all_finite(sample.rate_sensor_rad_s);
+    // A gyro sample that is the mean rate over the step ending at it is the constant-velocity
+    // model's Omega of that step: it updates the rate before the step's prediction.
+    const bool rate_before_step = has_rate && gyro_interval_mean_ && report.initialized;
+    // With interval-mean rates: the parent's rate over this step, u, in this segment's frame at the
+    // step's start (a step's rotations compose, below).
+    const bool compose = gyro_interval_mean_ && !is_root && report.initialized;
+    const Vec3<S> parent_in_segment =
+        compose ? rotate_inverse(f.quaternion(), parent_rate) : Vec3<S>::Zero();
+    if (rate_before_step) {
+      // The step's increment is the parent's, seen from here, then the relative one:
+      // exp(w dt) = exp(u dt) exp(Omega dt), Omega = w - u - dt/2 (u x w) to second order
+      // (Baker-Campbell-Hausdorff); the sum alone is off by 0.6 deg per step at 10 rad/s.
+      const Vec3<S> w = segment_rate(i, sample);
+      const Vec3<S> relative =
+          is_root ? w
+                  : Vec3<S>(w - parent_in_segment - parent_in_segment.cross(w) * half_period_s_);
+      f.update_step_rate(relative, noise_.measurement_rate);
+    }
     if (report.initialized) {
       if (speed_on_) {
         RotationNoise<S> noise = noise_;
@@ -505,7 +605,6 @@ class SkeletonFilter {
         f.predict(noise_, period_s_);
       }
     }
-    report.status = check(seg, sample);
     // The blend needs this segment's prior variance, for its own reference and its children's.
     const S prior_variance = blend_ && report.initialized ? f.quaternion_variance() : S(0);
     if (report.status == SampleStatus::kUpdated) {
@@ -514,7 +613,7 @@ class SkeletonFilter {
           mounted_identity_[i] ? q_world_sensor : multiply(q_world_sensor, q_sensor_segment_[i]);
       Quat<S> reference = q_world_parent;
       S r = uncertainty_[i];
-      const bool has_rate = (sample.flags & kHasRate) && all_finite(sample.rate_sensor_rad_s);
+      const bool rate_after_step = has_rate && !rate_before_step;
       if (parent_sample != nullptr && blend_ && report.initialized) {
         const ParentReference<S> b = blended_parent_reference(
             q_world_parent, *parent_sample, parent_uncertainty, prior_variance, r);
@@ -550,9 +649,10 @@ class SkeletonFilter {
         // The orientation is an outlier; a gyro sample of the same frame is still used.
         report.status = SampleStatus::kRejectedOutlier;
         if (report.outliers < 0xffff) ++report.outliers;
-        if (has_rate)
+        if (rate_after_step)
           f.update_rate(relative_rate(i, is_root, f, sample, parent_rate), noise_.measurement_rate);
-      } else if (has_rate) {
+        if (rate_before_step) f.renormalise();  // no quaternion update does it this step
+      } else if (rate_after_step) {
         f.update_quaternion_and_rate(z, r, relative_rate(i, is_root, f, sample, parent_rate),
                                      noise_.measurement_rate);
       } else {
@@ -570,8 +670,15 @@ class SkeletonFilter {
     }
     // The root's parent is the identity: its product would give f's quaternion bit for bit.
     q_world_[i] = is_root ? f.quaternion() : multiply(q_world_parent, f.quaternion());
-    rate_world_[i] =
-        is_root ? f.rate() : Vec3<S>(f.rate() + rotate_inverse(f.quaternion(), parent_rate));
+    if (compose) {
+      // exp(w dt) = exp(u dt) exp(Omega dt): w = u + Omega + dt/2 (u x Omega) to second order; the
+      // second-order term only where a child reads w.
+      rate_world_[i] = f.rate() + parent_in_segment;
+      if (has_children_[i]) rate_world_[i] += parent_in_segment.cross(f.rate()) * half_period_s_;
+    } else {
+      rate_world_[i] =
+          is_root ? f.rate() : Vec3<S>(f.rate() + rotate_inverse(f.quaternion(), parent_rate));
+    }
   }
 
  public:
@@ -591,11 +698,13 @@ class SkeletonFilter {
  private:
   // Gyro: the segment's world-relative rate in its own frame, minus the parent's seen from this
   // segment (through the prediction, held constant), gives the relative rate the state holds.
+  Vec3<S> segment_rate(int i, const SensorSample<S>& sample) const {
+    return mounted_identity_[i] ? sample.rate_sensor_rad_s
+                                : rotate_inverse(q_sensor_segment_[i], sample.rate_sensor_rad_s);
+  }
   Vec3<S> relative_rate(int i, bool is_root, const SegmentFilter& f, const SensorSample<S>& sample,
                         const Vec3<S>& parent_rate) const {
-    const Vec3<S> rate_segment =
-        mounted_identity_[i] ? sample.rate_sensor_rad_s
-                             : rotate_inverse(q_sensor_segment_[i], sample.rate_sensor_rad_s);
+    const Vec3<S> rate_segment = segment_rate(i, sample);
     return is_root ? rate_segment
                    : Vec3<S>(rate_segment - rotate_inverse(f.quaternion(), parent_rate));
   }
@@ -702,12 +811,19 @@ class SkeletonFilter {
   Quat<S> last_failing_[N];
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
   bool speed_on_ = false;
-  bool parent_sample_ = false;             // parent_sample_reference
-  bool on_output_ = false;                 // constraint_stage == kOnOutput
+  bool parent_sample_ = false;         // parent_sample_reference
+  bool on_output_ = false;             // constraint_stage == kOnOutput
+  bool only_child_of_sensed_[N] = {};  // the parent has a sensor and no other child
+  // This frame's published orientation is not the state's (a constraint moved it or the chain
+  // above it; with the constraints on the output).
+  bool moved_[N] = {};
+  bool has_children_[N] = {};              // some segment's parent
   ConstraintAdaptation<S> adaptation_[N];  // each joint's model error (adapt_time_s)
   bool blend_ = false;                     // parent_reference_blend (with parent_sample_reference)
-  S inv_speed2_ = S(0);                    // 1 / speed^2
-  S max_speed2_ = S(0);                    // (cap speed)^2, (rad/s)^2
+  bool gyro_interval_mean_ = false;        // FilterSettings::gyro_interval_mean
+  S half_period_s_ = S(0);
+  S inv_speed2_ = S(0);  // 1 / speed^2
+  S max_speed2_ = S(0);  // (cap speed)^2, (rad/s)^2
   SegmentFilter rotation_[N];
   RotationNoise<S> noise_{};  // process and gyro noise, shared by all segments
   S uncertainty_[N];          // the per-segment measurement uncertainty

@@ -31,13 +31,16 @@ struct DeviceRow {
   double defaults_deg = 0;  // the boards' defaults
   std::string worst_joint;  // the sensed joint whose defaults/raw ratio is the largest
   double worst_ratio = 0;
-  double dof_raw_deg = 0, dof_defaults_deg = 0;  // DOF violation at the hinges
-  int frames_missed = 0;                         // pose frames lost in any run
+  // DOF violation at the hinges of both the clip's and the suit's tables (knees, elbows), and at
+  // every hinge of the clip's (with CMU's forearm twist, a 3-DOF wrist on the suit).
+  double dof_raw_deg = 0, dof_defaults_deg = 0;
+  double dof_clip_hinges_raw_deg = 0, dof_clip_hinges_defaults_deg = 0;
+  int frames_missed = 0;  // pose frames lost in any run
   // With calibration (options.calibration): the output of the mis-mounted, calibrated suit, and
   // the largest error of the joint axes the functional calibration found (-1: one refused).
   bool calibrated = false;
   double calibrated_deg = 0;
-  double dof_calibrated_deg = 0;  // DOF violation at the hinges, calibrated
+  double dof_calibrated_deg = 0;  // DOF violation at the knees and elbows, calibrated
   double axis_error_max_deg = 0;
 };
 

@@ -26,8 +26,11 @@ struct JointError {
 
 struct MotionFigures {
   double jitter_deg_s2 = 0;
-  double lag_frames = 0;  // behind the truth, clip frames (0 for the truth itself)
-  double dof_violation_deg = 0;
+  double lag_frames = 0;         // behind the truth, clip frames (0 for the truth itself)
+  double dof_violation_deg = 0;  // at every hinge of the clip's table
+  // At the hinges of both the clip's table and the suit's (knees, elbows): the clip's other
+  // hinges (CMU's forearm twist, in its 'Hand' joint) are joints the suit models with more DOF.
+  double suit_hinge_dof_violation_deg = 0;
   double range_violation_pct = 0;
   double foot_skate_m_s = 0;  // NaN without contacts
 };
