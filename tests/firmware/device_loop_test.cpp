@@ -14,6 +14,7 @@
 #include "fakes/fake_host_link.hpp"
 #include "fakes/fake_sensor_source.hpp"
 #include "suitkf/boards/linux/file_config_store.hpp"
+#include "suitkf/estimator/device_defaults.hpp"
 
 namespace suitkf::firmware {
 namespace {
@@ -464,6 +465,38 @@ TEST(DeviceLoop, AJointAxisSetMidStreamChangesTheModelAndCostsNoPoseFrame) {
   ASSERT_EQ(poses.size(), 9u);
   for (size_t k = 1; k < poses.size(); ++k)
     EXPECT_EQ(poses[k].pose.sequence, poses[0].pose.sequence + k);
+}
+
+// The worn suit's two-axis joints take their DOF row only from axes measured on the wearer
+// (ConstraintSettings::table_two_axis_dof): a hinge's row acts from the start, a two-axis
+// joint's once SetJointAxis (or a stored calibration off the table) gave it its plane.
+TEST(Estimation, ATwoAxisJointsDofRowWaitsForItsMeasuredAxes) {
+  LoopConfig config;
+  config.rate_hz = 100.0f;
+  config.use_constraints = true;
+  config.constraints = worn_suit_constraint_settings();
+  Estimation<float, 4> est;
+  ASSERT_EQ(est.configure(kJointedChainSuit, config), Status::kOk);
+  EXPECT_TRUE(est.dof_rows_on(1));   // the hinge
+  EXPECT_FALSE(est.dof_rows_on(2));  // two axes from the table
+  const float axis[3] = {0.0f, 0.6f, 0.8f};
+  ASSERT_EQ(est.set_joint_axis(2, 0, axis), Status::kOk);
+  EXPECT_TRUE(est.dof_rows_on(2));
+  ASSERT_EQ(est.reset(), Status::kOk);  // a restart keeps what was measured
+  EXPECT_TRUE(est.dof_rows_on(2));
+  // Stored and applied to a fresh start: the recorded plane is off the table, so measured.
+  CalibrationRecord record;
+  est.export_calibration(&record);
+  Estimation<float, 4> after_boot;
+  ASSERT_EQ(after_boot.configure(kJointedChainSuit, config), Status::kOk);
+  ASSERT_EQ(after_boot.apply_calibration(record), Status::kOk);
+  EXPECT_TRUE(after_boot.dof_rows_on(2));
+  // The paper's settings trust the table.
+  LoopConfig paper = config;
+  paper.constraints = ConstraintSettings{};
+  Estimation<float, 4> table;
+  ASSERT_EQ(table.configure(kJointedChainSuit, paper), Status::kOk);
+  EXPECT_TRUE(table.dof_rows_on(2));
 }
 
 // A calibration's axes come as a dozen commands at once: the loop reads no more than its buffer

@@ -61,6 +61,9 @@ ConstraintSettings output_stage_constraint_settings() {
   // joint's own, which the child's correction alone removes (measured: sharing raised the
   // fitted hinge's off-axis rotation 0.53 -> 0.71 deg on clip_axis_fit_test's walk).
   c.share_with_parent = false;
+  // The CMU table's two-axis planes are the data's own (cmu31_joints.hpp), and a clip's fit
+  // replaces them where the motion allows.
+  c.table_two_axis_dof = true;
   return c;
 }
 

@@ -40,21 +40,26 @@ struct ConstraintTable {
   Vec3<S> anchor[kMaxContactPoints];
   bool anchored[kMaxContactPoints] = {};
 
-  // Derives the axes from the model's joint specs and gives every joint the same settings.
+  // Derives the axes from the model's joint specs and gives every joint the same settings (a
+  // two-axis joint's DOF row off unless the settings trust the table: table_two_axis_dof).
   Status configure(const BodyModel<N>& model, const ConstraintSettings& settings) {
     const Status st = model.validate();
     if (st != Status::kOk) return st;
     for (int i = 0; i < model.count; ++i) {
       axes[i] = joint_axes<S>(model.segments[i].joint);
-      weights[i] = constraint_weights<S>(settings);
+      set_weights(i, settings);
     }
     contact_count = 0;
     return Status::kOk;
   }
 
-  Status set_weights(int segment, const ConstraintSettings& settings) {
+  // `axes_measured`: the joint's axes were measured on the wearer, so that a two-axis joint's DOF
+  // row acts whatever table_two_axis_dof says.
+  Status set_weights(int segment, const ConstraintSettings& settings, bool axes_measured = false) {
     if (segment < 0 || segment >= N) return Status::kBadArgument;
     weights[segment] = constraint_weights<S>(settings);
+    if (axes[segment].allowed_count == 2 && !settings.table_two_axis_dof && !axes_measured)
+      weights[segment].dof = false;
     return Status::kOk;
   }
 

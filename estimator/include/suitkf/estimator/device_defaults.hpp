@@ -43,6 +43,7 @@ constexpr ConstraintSettings worn_suit_constraint_settings() {
   c.adapt_time_s = kWornSuitAdaptTimeS;
   c.two_axis_hold_band = true;
   c.share_with_parent = true;
+  c.table_two_axis_dof = false;  // until the functional calibration measured the plane
   return c;
 }
 

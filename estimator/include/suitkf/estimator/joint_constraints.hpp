@@ -72,6 +72,13 @@ struct ConstraintSettings {
   // (SkeletonFilter::share_with_parent). The disagreement a hinge row removes is both sensors'
   // noise; putting all of it on the child moves the parent's noise into the child's orientation.
   bool share_with_parent = false;
+  // The DOF row of a two-axis joint on its table's axes. False: only once its axes were measured
+  // on the wearer (firmware::Estimation: SetJointAxis, a stored calibration). A hinge's axis is
+  // well defined; an ankle's or a wrist's plane is not: the ankle complex turns about oblique
+  // talocrural and subtalar axes that differ by tens of degrees between people (Inman, "The
+  // Joints of the Ankle", 1976), and CMU's skeleton forbids another axis than the suit's table
+  // (docs/results.md, the device path, session 9). The ranges stay on either way.
+  bool table_two_axis_dof = true;
 };
 
 // What the DOF and range rows of one joint met in the estimate before they acted: their squared

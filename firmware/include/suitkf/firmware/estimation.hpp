@@ -38,6 +38,7 @@ class Estimation {
     for (int i = 0; i < suit.count; ++i) {
       uncertainty_[i] = settings_.measurement_uncertainty;
       weight_[i] = constraint_settings_.weight;
+      axes_measured_[i] = false;
     }
     return reset();
   }
@@ -90,7 +91,11 @@ class Estimation {
         return Status::kBadArgument;
     }
     model_.segments[segment].joint = joint;
-    if (use_constraints_) constraints_.axes[segment] = joint_axes<S>(joint);
+    axes_measured_[segment] = true;
+    if (use_constraints_) {
+      constraints_.axes[segment] = joint_axes<S>(joint);
+      apply_weight(segment);  // a two-axis joint's DOF row may act now
+    }
     return Status::kOk;
   }
 
@@ -113,17 +118,24 @@ class Estimation {
   Status apply_calibration(const CalibrationRecord& r) {
     if (r.count != model_.count) return Status::kBadArgument;
     BodyModel<N> candidate = model_;
+    bool measured[N] = {};
     for (int i = 0; i < model_.count; ++i) {
       Segment& seg = candidate.segments[i];
       for (int k = 0; k < 4; ++k) seg.q_sensor_segment[k] = r.mounting[i][k];
       for (int a = 0; a < 2 && a < seg.joint.dof && seg.joint.dof <= 2; ++a) {
         const float* axis = r.axes[i][a];
         if (axis[0] == 0.0f && axis[1] == 0.0f && axis[2] == 0.0f) continue;  // not recorded
-        for (int k = 0; k < 3; ++k) seg.joint.axes[a][k] = axis[k];
+        for (int k = 0; k < 3; ++k) {
+          // The record holds every joint's axes; those off the suit's table were measured.
+          if (suit_->joints == nullptr || axis[k] != suit_->joints[i].axes[a][k])
+            measured[i] = true;
+          seg.joint.axes[a][k] = axis[k];
+        }
       }
     }
     if (candidate.validate() != Status::kOk) return Status::kBadArgument;
     model_ = candidate;
+    for (int i = 0; i < model_.count; ++i) axes_measured_[i] = axes_measured_[i] || measured[i];
     return reset();
   }
 
@@ -170,12 +182,15 @@ class Estimation {
   const SuitConfig& suit() const { return *suit_; }
   float uncertainty(int i) const { return uncertainty_[i]; }
   float constraint_weight(int i) const { return weight_[i]; }
+  // Whether joint i's DOF rows act (a two-axis joint's wait for its measured axes, unless the
+  // settings trust the table).
+  bool dof_rows_on(int i) const { return use_constraints_ && constraints_.weights[i].dof; }
 
  private:
   void apply_weight(int segment) {
     ConstraintSettings c = constraint_settings_;
     c.weight = weight_[segment];
-    constraints_.set_weights(segment, c);
+    constraints_.set_weights(segment, c, axes_measured_[segment]);
   }
 
   const SuitConfig* suit_ = nullptr;
@@ -187,6 +202,7 @@ class Estimation {
   bool use_constraints_ = true;
   float uncertainty_[N] = {};
   float weight_[N] = {};
+  bool axes_measured_[N] = {};  // the joint's axes set on the wearer (table_two_axis_dof)
   PoseAverage<N> average_;
   const float (*calibration_reference_)[4] = nullptr;
   uint32_t calibration_left_ = 0;
