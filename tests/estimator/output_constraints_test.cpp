@@ -180,7 +180,7 @@ HingeRun run_hinge(const Vec3<double>& true_axis, const Vec3<double>& table_axis
 }
 
 FilterSettings worn(ConstraintStage stage = ConstraintStage::kOnOutput) {
-  FilterSettings s = worn_suit_filter_settings(2.0f);
+  FilterSettings s = worn_suit_filter_settings(2.0f, 100.0f);
   s.rate_hz = 100;
   s.constraint_stage = stage;
   return s;

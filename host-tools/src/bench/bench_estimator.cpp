@@ -262,8 +262,7 @@ int run_bench_estimator(int argc, char** argv, std::FILE* out) {
   // The boards' worn-suit settings (device_defaults.hpp): the constraints on the published
   // estimate, adapted to the wearer.
   // (boards/common/suit_definition.hpp: kSuitSensorNoiseDeg, the Xsens sensors' 2 degrees.)
-  FilterSettings worn = worn_suit_filter_settings(2.0f);
-  worn.rate_hz = settings.rate_hz;
+  const FilterSettings worn = worn_suit_filter_settings(2.0f, settings.rate_hz);
   const ConstraintSettings worn_constraints = worn_suit_constraint_settings();
   const Reference ref_w =
       double_reference(jointed, worn, true, in_d, sensed, frames, worn_constraints);

@@ -26,10 +26,17 @@ constexpr float kCalibratedJointGate = 3.0f;
 // so that the model error follows a joint's angle through the stride.
 constexpr float kWornSuitAdaptTimeS = 0.25f;
 
-constexpr FilterSettings worn_suit_filter_settings(float sensor_noise_deg) {
-  FilterSettings s = sensor_noise_settings(sensor_noise_deg);
+// At the suit's rate (the process noise is human motion's in SI units), with the process noise
+// following the innovations where a segment has no gyro: the constant-velocity model lags fast
+// limbs (docs/results.md, "The device path": orientation-only, a run's feet and a walk's hands
+// were worse than their raw sensors).
+constexpr FilterSettings worn_suit_filter_settings(float sensor_noise_deg, float rate_hz) {
+  FilterSettings base;
+  base.rate_hz = rate_hz;
+  FilterSettings s = sensor_noise_settings(sensor_noise_deg, base);
   s.constraint_stage = ConstraintStage::kOnOutput;
   s.gyro_interval_mean = true;  // the suit's Xbus sensors: strapdown integrated rate of turn
+  s.innovation_adapt_time_s = kHumanMotionAdaptTimeS;
   return s;
 }
 

@@ -20,11 +20,19 @@
 
 namespace suitkf {
 
-// The process noise of sensor_noise_settings, (rad/frame)^2 per frame at rest, its growth with
-// the joint's speed (rad/s), and its outlier gate (a Mahalanobis distance: 5 keeps chance
-// rejections of Gaussian noise below 1e-4). Tuned once on the CMU clips (docs/results.md).
-constexpr float kHumanMotionProcessNoiseRate = 3e-6f;
+// The process noise of sensor_noise_settings at rest, its growth with the joint's speed (rad/s),
+// and its outlier gate (a Mahalanobis distance: 5 keeps chance rejections of Gaussian noise below
+// 1e-4). The process noise is human motion's, so it is a property of the body in SI units, not of
+// the suit's rate: the spectral density of the angular acceleration, rad^2/s^3 (the rate's
+// variance grows by it times dt a step). Chosen once on the CMU clips at their 120 Hz as
+// 3e-6 (rad/frame)^2 per frame (docs/results.md), 3e-6 * 120^3; a per-frame constant would have
+// given a 100 Hz suit 58 % of it, and a bandwidth a sixth lower.
+constexpr float kHumanMotionProcessNoiseDensity = 5.184f;
 constexpr float kHumanMotionSpeedRadS = 0.5f;
+// The innovation-driven process noise's time (FilterSettings::innovation_adapt_time_s): about
+// how long a limb's acceleration keeps its sign at a swing's turn or a step's start (a tenth of a
+// second; a walking stride lasts about a second).
+constexpr float kHumanMotionAdaptTimeS = 0.1f;
 constexpr float kDefaultOutlierGate = 5.0f;
 // The uncertainty is this many times the sensor's variance: the relative measurement also carries
 // the parent's estimation error, and the constant angular velocity model leaves the motion's
@@ -87,6 +95,22 @@ struct FilterSettings {
   // estimated rate relative to the parent (rad/s), the factor capped at 101: a still joint (the
   // spine) is smoothed hard, a swinging limb followed. The cap keeps Q7.24 in range.
   float process_noise_speed_rad_s = 0.0f;
+  // Innovation-driven process noise (0: off), for a segment without a gyro sample in the frame.
+  // Each segment keeps the running mean m of its innovations y = z - q(-) over about this time;
+  // a model that follows the motion leaves them white and m near 0 (an optimal filter's
+  // innovations are white: R. K. Mehra, "On the identification of variances and adaptive Kalman
+  // filtering", IEEE Trans. Automatic Control 15(2), 1970), one that lags a limb's acceleration
+  // (the constant-velocity model at a swing's turn, where the speed term is at its least) leaves
+  // a run of one sign, and |m|^2 grows beyond white noise's alpha / (2 - alpha) tr(S), alpha the
+  // mean's weight a frame, S the innovations' covariance with the sensors' own variance (the
+  // rule's without kNoiseUncertaintyFactor). While it is beyond, a factor on the segment's rate
+  // process noise grows (with the speed factor, capped as it is); while within, it falls back to
+  // 1: the filter opens until it follows (the fading factor of the adaptive fading and strong
+  // tracking filters: Q. Xia et al., "Adaptive fading Kalman filter with an application",
+  // Automatica 30(8), 1994; D. H. Zhou and P. M. Frank, "Strong tracking filtering of nonlinear
+  // time-varying stochastic systems with coloured noise", Int. J. Control 65(2), 1997). A gyro
+  // measures the rate itself: those segments keep the plain process noise.
+  float innovation_adapt_time_s = 0.0f;
   // What a segment's parent-relative measurement is taken against (false: the paper's hierarchy).
   // False: the parent's estimate of this frame, z = conj(q_world_parent(+)) q_world_segment; the
   // parent's estimation error, low-pass and so correlated from frame to frame, then enters the
@@ -118,14 +142,15 @@ struct FilterSettings {
 // that noise's variance per quaternion component (a rotation error e moves a unit quaternion by
 // e/2: (noise/2)^2, times kNoiseUncertaintyFactor), the outlier gate is on, and the rate's
 // process noise is that of human motion (small at rest, growing with the joint's speed), the same
-// at every noise level; each relative measurement is taken against the parent's own sample, so
-// that its variance is the two sensors', blended with the parent's estimate by their variances
-// (parent_sample_reference, parent_reference_blend).
-// 0 degrees: uncertainty 0 (the input reproduced) and no gate.
+// at every noise level and, in SI units, at base.rate_hz as at any other; each relative measurement
+// is taken against the parent's own sample, so that its variance is the two sensors', blended with
+// the parent's estimate by their variances (parent_sample_reference, parent_reference_blend). 0
+// degrees: uncertainty 0 (the input reproduced) and no gate.
 constexpr FilterSettings sensor_noise_settings(float noise_deg, FilterSettings base = {}) {
   const float noise_rad = noise_deg * 0.017453292519943295f;
   base.measurement_uncertainty = kNoiseUncertaintyFactor * noise_rad * noise_rad / 4.0f;
-  base.process_noise_rate = kHumanMotionProcessNoiseRate;
+  base.process_noise_rate =
+      kHumanMotionProcessNoiseDensity / (base.rate_hz * base.rate_hz * base.rate_hz);
   base.process_noise_speed_rad_s = kHumanMotionSpeedRadS;
   base.outlier_gate = noise_deg > 0.0f ? kDefaultOutlierGate : 0.0f;
   base.parent_sample_reference = true;
@@ -214,7 +239,8 @@ class SkeletonFilter {
     const Status st = model->validate();
     if (st != Status::kOk) return st;
     if (!(settings.rate_hz > 0.0f) || !(settings.measurement_uncertainty >= 0.0f) ||
-        !(settings.outlier_gate >= 0.0f) || !(settings.process_noise_speed_rad_s >= 0.0f))
+        !(settings.outlier_gate >= 0.0f) || !(settings.process_noise_speed_rad_s >= 0.0f) ||
+        !(settings.innovation_adapt_time_s >= 0.0f))
       return Status::kBadArgument;
     model_ = model;
     constraints_ = constraints;
@@ -239,6 +265,13 @@ class SkeletonFilter {
     blend_ = settings.parent_sample_reference && settings.parent_reference_blend;
     gyro_interval_mean_ = settings.gyro_interval_mean;
     half_period_s_ = S(0.5f / settings.rate_hz);
+    innovation_on_ = settings.innovation_adapt_time_s > 0.0f;
+    if (innovation_on_) {
+      const float a = 1.0f / (settings.innovation_adapt_time_s * settings.rate_hz);
+      const float alpha = a < 1.0f ? a : 1.0f;
+      innovation_alpha_ = S(alpha);
+      innovation_white_share_ = S(alpha / (2.0f - alpha));  // E|m|^2 / E|y|^2 of white y
+    }
     if (speed_on_) {
       const float w0 = settings.process_noise_speed_rad_s;
       inv_speed2_ = S(1.0f / (w0 * w0));
@@ -255,6 +288,8 @@ class SkeletonFilter {
       reports_[i] = SegmentReport{};
       adaptation_[i] = ConstraintAdaptation<S>{};
       failing_run_[i] = 0;
+      innovation_mean_[i].setZero();
+      innovation_factor_[i] = S(1);
       last_failing_[i] = quat_identity<S>();
       reacquisitions_ = 0;
       rotation_[i].reset(quat_identity<S>(), S(1), S(settings.initial_rate_variance));
@@ -596,10 +631,12 @@ class SkeletonFilter {
                   : Vec3<S>(w - parent_in_segment - parent_in_segment.cross(w) * half_period_s_);
       f.update_step_rate(relative, noise_.measurement_rate);
     }
+    const bool adapt = innovation_on_ && !has_rate;
     if (report.initialized) {
-      if (speed_on_) {
+      if (speed_on_ || adapt) {
         RotationNoise<S> noise = noise_;
-        noise.process_rate = noise_.process_rate * process_noise_factor(f.rate());
+        noise.process_rate = noise_.process_rate *
+                             process_noise_factor(f.rate(), adapt ? innovation_factor_[i] : S(1));
         f.predict(noise, period_s_);
       } else {
         f.predict(noise_, period_s_);
@@ -641,8 +678,11 @@ class SkeletonFilter {
           sampled->gain = !fresh_start && denominator > S(0) ? prior_variance / denominator : S(1);
         }
       }
+      if (adapt && gate == kPass && report.initialized) adapt_to_innovation(i, f, z, r);
       if (fresh_start) {
         f.reset(z, r, initial_rate_variance_);
+        innovation_mean_[i].setZero();
+        innovation_factor_[i] = S(1);
         if (report.initialized) ++reacquisitions_;
         report.initialized = true;
       } else if (gate == kReject) {
@@ -687,10 +727,18 @@ class SkeletonFilter {
   // The factor on the rate's process noise a predict from this rate uses: 1 + (|rate| / speed)^2,
   // capped; 1 without the speed term. No square root: |rate|^2 is compared with the cap first.
   S process_noise_factor(const Vec3<S>& rate_rad_s) const {
-    static constexpr S kOne = S(1), kMaxFactor = S(1 + kSpeedCap * kSpeedCap);
+    static constexpr S kOne = S(1), kMaxFactor = S(kMaxProcessNoiseFactor);
     if (!speed_on_) return kOne;
     const S n2 = rate_rad_s.squaredNorm();
     return n2 >= max_speed2_ ? kMaxFactor : kOne + n2 * inv_speed2_;
+  }
+  // With the innovations' factor (innovation_adapt_time_s) where it exceeds 1, under the same cap.
+  S process_noise_factor(const Vec3<S>& rate_rad_s, S innovation_factor) const {
+    static constexpr S kOne = S(1), kMaxFactor = S(kMaxProcessNoiseFactor);
+    const S speed = process_noise_factor(rate_rad_s);
+    if (!(innovation_factor > kOne)) return speed;
+    // Compared before the product, so that a fixed-point product cannot overflow.
+    return innovation_factor >= kMaxFactor / speed ? kMaxFactor : speed * innovation_factor;
   }
   S period_s() const { return period_s_; }
   const Vec3<S>& rate_world(int i) const { return rate_world_[i]; }
@@ -710,6 +758,33 @@ class SkeletonFilter {
   }
 
   enum Gate : uint8_t { kPass, kReject, kReacquire };
+
+  // An accepted sample's innovation against the predicted state into the segment's running mean,
+  // and the factor on its next process noise (FilterSettings::innovation_adapt_time_s). The
+  // factor integrates |m|^2 against white noise's share of the innovations' covariance: it grows
+  // while the mean is beyond it and falls back to 1 while within, so that it settles where the
+  // model follows (a factor read off the ratio alone would fall back as soon as the filter
+  // opened, and follow only half way). Capped at the process noise's cap, compared before each
+  // product so that Q7.24 cannot overflow.
+  void adapt_to_innovation(int i, const SegmentFilter& f, const Quat<S>& z, S r) {
+    static constexpr S kOne = S(1), kFour = S(4), kCap = S(kMaxProcessNoiseFactor);
+    static constexpr S kSensorShare = S(1.0f / kNoiseUncertaintyFactor);
+    const Quat<S> q = f.quaternion();
+    Quat<S>& m = innovation_mean_[i];
+    m += (nearest_sign(z, q) - q - m) * innovation_alpha_;
+    // S / kNoiseUncertaintyFactor: the covariance with the sensors' own variance (P scales with r).
+    const S white = (f.quaternion_variance() + r) * kSensorShare * kFour * innovation_white_share_;
+    const S m2 = m.squaredNorm();
+    const S ratio = !(white > S(0)) || m2 >= kCap * white ? kCap : m2 / white;
+    const S growth = kOne + (ratio - kOne) * innovation_alpha_;
+    S& factor = innovation_factor_[i];
+    if (factor >= kCap / growth) {
+      factor = kCap;
+    } else {
+      factor *= growth;
+      if (factor < kOne) factor = kOne;
+    }
+  }
 
   // The outlier gate on the predicted state: |y|^2 against gate^2 tr(S) / 4, S = P_qq(-) + r I4,
   // about 20 operations. A failing sample starts the segment afresh after reacquire_frames_
@@ -810,6 +885,13 @@ class SkeletonFilter {
   uint16_t failing_run_[N] = {};  // failing samples in a row, each following the one before
   Quat<S> last_failing_[N];
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
+  // The rate's process noise is at most this many times process_noise_rate (Q7.24's range).
+  static constexpr float kMaxProcessNoiseFactor = 1.0f + kSpeedCap * kSpeedCap;
+  bool innovation_on_ = false;       // innovation_adapt_time_s > 0
+  S innovation_alpha_ = S(0);        // the running mean's weight of a new sample
+  S innovation_white_share_ = S(0);  // alpha / (2 - alpha)
+  Quat<S> innovation_mean_[N];       // each segment's innovations, averaged
+  S innovation_factor_[N] = {};      // the factor on its next process noise
   bool speed_on_ = false;
   bool parent_sample_ = false;         // parent_sample_reference
   bool on_output_ = false;             // constraint_stage == kOnOutput

@@ -16,7 +16,7 @@ inline firmware::LoopConfig board_loop_config(const char* board_name, uint16_t b
   c.diagnostics_every_frames = 100;
   c.run_without_host = false;
   c.use_constraints = true;
-  c.filter = worn_suit_filter_settings(kSuitSensorNoiseDeg);
+  c.filter = worn_suit_filter_settings(kSuitSensorNoiseDeg, kSuitRateHz);
   c.constraints = worn_suit_constraint_settings();
   c.board.name = board_name;
   c.board.board_id = board_id;
