@@ -208,7 +208,7 @@ TEST(OutputConstraints, ARightHingeTableRemovesTheOffAxisNoise) {
   EXPECT_LT(on, 0.85 * free) << on << " vs " << free;
 }
 
-TEST(OutputConstraints, AHingeTable20DegreesOffTheWearersAxisCostsNothingWhereTheFedBackOneDoes) {
+TEST(OutputConstraints, AHingeTable20DegreesOffTheWearersAxisCostsLittleWhereTheFedBackOneDoes) {
   const Vec3<double> table_axis(1, 0, 0);
   const Vec3<double> true_axis(std::cos(20 * kDeg), std::sin(20 * kDeg), 0);
   const ConstraintSettings worn_constraints = worn_suit_constraint_settings();
@@ -220,7 +220,12 @@ TEST(OutputConstraints, AHingeTable20DegreesOffTheWearersAxisCostsNothingWhereTh
   const double fed_back =
       run_hinge<double>(true_axis, table_axis, true, worn(ConstraintStage::kInFilter), paper)
           .joint_error_deg;
-  EXPECT_LT(on, 1.03 * free) << on << " vs " << free;
+  // Within 6 %: the gate is in standard deviations of the estimate, and the suit's process noise
+  // (human motion's in SI units, following the innovations) leaves a wider estimate than the
+  // per-frame constant did, so more of the wrong table passes (session 10: 2.70 -> 2.84 deg,
+  // without the innovations' term 2.79 -> 2.88; the bound was 3 % before). On the device path the
+  // rows pay more than before (docs/results.md, "The device path", session 10).
+  EXPECT_LT(on, 1.06 * free) << on << " vs " << free;
   EXPECT_GT(fed_back, 2.0 * free) << fed_back << " vs " << free;  // what the adaptation prevents
   RecordProperty("free_deg", std::to_string(free));
   RecordProperty("on_output_deg", std::to_string(on));

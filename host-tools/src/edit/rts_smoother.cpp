@@ -110,7 +110,7 @@ Status smooth_sequence(const BodyModel<kMaxSegments>& model, const FilterSetting
                                        parent < 0 ? Vec3<double>::Zero() : rate_world[pi]);
       forward[t] = ForwardStep{filter->report(i).initialized, filter->rotation_filter(i).state(),
                                filter->rotation_filter(i).covariance(),
-                               filter->process_noise_factor(filter->rotation_filter(i).rate())};
+                               filter->next_process_noise_factor(i)};
     }
     const bool project =
         on_output && has_output_rows(constraints->axes[i], constraints->weights[i]);

@@ -740,6 +740,14 @@ class SkeletonFilter {
     // Compared before the product, so that a fixed-point product cannot overflow.
     return innovation_factor >= kMaxFactor / speed ? kMaxFactor : speed * innovation_factor;
   }
+  // The factor segment i's next predict uses without a gyro sample: the speed factor of its
+  // rate and, with innovation_adapt_time_s, its innovations' (an offline smoother's backward pass
+  // repeats the forward pass's predictions).
+  S next_process_noise_factor(int i) const {
+    const Vec3<S> rate = rotation_[i].rate();
+    return innovation_on_ ? process_noise_factor(rate, innovation_factor_[i])
+                          : process_noise_factor(rate);
+  }
   S period_s() const { return period_s_; }
   const Vec3<S>& rate_world(int i) const { return rate_world_[i]; }
 
