@@ -4,6 +4,7 @@
 // a segment with a gyro is untouched, and every scalar the estimator runs in agrees.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -105,6 +106,44 @@ TEST(InnovationAdaptation, AStillJointIsSmoothedAsBefore) {
   EXPECT_LT(adapted, 1.1 * plain);
   // The raw joint's error: two sensors' kNoiseDeg per axis, sqrt(2 * 3) kNoiseDeg as an angle.
   EXPECT_LT(adapted, 0.5 * std::sqrt(6.0) * kNoiseDeg);
+}
+
+// The still knee with one 20-degree spike on the shank's sensor at frame 300 (inside the outlier
+// gate at these settings): the RMS error of the 30 frames after it, where a filter that the
+// spike opened would follow the noise.
+template <class S>
+double error_after_a_spike_deg(bool adapt) {
+  TwoSegments body;
+  SkeletonFilter<S, 4> f;
+  EXPECT_EQ(f.configure(&body.model, settings(adapt)), Status::kOk);
+  std::mt19937 rng(5);
+  double sum = 0;
+  for (int k = 0; k <= 330; ++k) {
+    FrameInput<S, 4> in = frame<S>(k, true, false, &rng);
+    if (k == 300) {
+      const Quat<double> spike = rotation_increment<double>(Vec3<double>(0, 20 * kPi / 180, 0));
+      const Quat<double> sample = in.sensors[1].q_world_sensor.template cast<double>();
+      in.sensors[1].q_world_sensor = multiply(sample, spike).template cast<S>();
+    }
+    f.step(in);
+    EXPECT_EQ(f.report(1).status, SampleStatus::kUpdated) << "frame " << k;
+    if (k <= 300) continue;
+    const Quat<double> estimate = f.q_parent_segment(1).template cast<double>();
+    const double e = angle_between_rad(estimate, knee(k / kRateHz, true)) * 180 / kPi;
+    sum += e * e;
+  }
+  return std::sqrt(sum / 30);
+}
+
+TEST(InnovationAdaptation, ASpikeInsideTheGateOpensTheFilterNoMoreThanAWhiteSampleWould) {
+  const double plain = error_after_a_spike_deg<double>(false);
+  const double adapted = error_after_a_spike_deg<double>(true);
+  std::printf(
+      "20-deg spike on a still knee, the 30 frames after it: plain %.3f, adapted %.3f deg\n", plain,
+      adapted);
+  // Measured 2.242 against 2.245 deg; without the innovations' clip 2.272.
+  EXPECT_LT(adapted, 1.05 * plain);
+  EXPECT_NEAR(error_after_a_spike_deg<Fixed32>(true), adapted, 0.1 * adapted);
 }
 
 TEST(InnovationAdaptation, ASegmentWithAGyroKeepsThePlainProcessNoise) {

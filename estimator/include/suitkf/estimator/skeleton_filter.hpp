@@ -777,11 +777,21 @@ class SkeletonFilter {
   void adapt_to_innovation(int i, const SegmentFilter& f, const Quat<S>& z, S r) {
     static constexpr S kOne = S(1), kFour = S(4), kCap = S(kMaxProcessNoiseFactor);
     static constexpr S kSensorShare = S(1.0f / kNoiseUncertaintyFactor);
+    static constexpr S kClip2 = S(kInnovationClipSigmas * kInnovationClipSigmas);
     const Quat<S> q = f.quaternion();
+    // E|y|^2 of a white innovation, tr(S) / kNoiseUncertaintyFactor: the covariance with the
+    // sensors' own variance (P scales with r).
+    const S expected = (f.quaternion_variance() + r) * kSensorShare * kFour;
+    Quat<S> y = nearest_sign(z, q) - q;
+    // Huber's clip (P. J. Huber, "Robust estimation of a location parameter", Ann. Math. Statist.
+    // 35(1), 1964): a sample beyond kInnovationClipSigmas enters the mean at that length, so that
+    // a spike inside the outlier gate moves it as one large white sample would, where a lag is a
+    // run of moderate ones.
+    const S y2 = y.squaredNorm();
+    if (y2 > kClip2 * expected) y *= math::sqrt(kClip2 * expected / y2);
     Quat<S>& m = innovation_mean_[i];
-    m += (nearest_sign(z, q) - q - m) * innovation_alpha_;
-    // S / kNoiseUncertaintyFactor: the covariance with the sensors' own variance (P scales with r).
-    const S white = (f.quaternion_variance() + r) * kSensorShare * kFour * innovation_white_share_;
+    m += (y - m) * innovation_alpha_;
+    const S white = expected * innovation_white_share_;
     const S m2 = m.squaredNorm();
     const S ratio = !(white > S(0)) || m2 >= kCap * white ? kCap : m2 / white;
     const S growth = kOne + (ratio - kOne) * innovation_alpha_;
@@ -895,6 +905,9 @@ class SkeletonFilter {
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
   // The rate's process noise is at most this many times process_noise_rate (Q7.24's range).
   static constexpr float kMaxProcessNoiseFactor = 1.0f + kSpeedCap * kSpeedCap;
+  // The innovations' clip (adapt_to_innovation), in standard deviations of a white one: 3 leaves
+  // 99.7 % of Gaussian samples as they are.
+  static constexpr float kInnovationClipSigmas = 3.0f;
   bool innovation_on_ = false;       // innovation_adapt_time_s > 0
   S innovation_alpha_ = S(0);        // the running mean's weight of a new sample
   S innovation_white_share_ = S(0);  // alpha / (2 - alpha)
