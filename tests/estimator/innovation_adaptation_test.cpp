@@ -141,7 +141,7 @@ TEST(InnovationAdaptation, ASpikeInsideTheGateOpensTheFilterNoMoreThanAWhiteSamp
   std::printf(
       "20-deg spike on a still knee, the 30 frames after it: plain %.3f, adapted %.3f deg\n", plain,
       adapted);
-  // Measured 2.242 against 2.245 deg; without the innovations' clip 2.272.
+  // Measured 2.242 against 2.245 deg; without the innovations' clip (set to 1000 sigmas) 2.272.
   EXPECT_LT(adapted, 1.05 * plain);
   EXPECT_NEAR(error_after_a_spike_deg<Fixed32>(true), adapted, 0.1 * adapted);
 }

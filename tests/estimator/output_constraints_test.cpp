@@ -223,8 +223,9 @@ TEST(OutputConstraints, AHingeTable20DegreesOffTheWearersAxisCostsLittleWhereThe
   // Within 6 %: the gate is in standard deviations of the estimate, and the suit's process noise
   // (human motion's in SI units, following the innovations) leaves a wider estimate than the
   // per-frame constant did, so more of the wrong table passes (session 10: 2.70 -> 2.84 deg,
-  // without the innovations' term 2.79 -> 2.88; the bound was 3 % before). On the device path the
-  // rows pay more than before (docs/results.md, "The device path", session 10).
+  // without the innovations' term, measured with it set to 0, 2.79 -> 2.88; the bound was 3 %
+  // before). On the device path the rows pay more than before (docs/results.md, "The device path",
+  // session 10).
   EXPECT_LT(on, 1.06 * free) << on << " vs " << free;
   EXPECT_GT(fed_back, 2.0 * free) << fed_back << " vs " << free;  // what the adaptation prevents
   RecordProperty("free_deg", std::to_string(free));
