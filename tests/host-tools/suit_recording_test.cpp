@@ -143,14 +143,33 @@ TEST(SuitRecording, RejectsBadNumbersWithTheirLineAndColumn) {
   EXPECT_EQ(err.line, 3);
 }
 
+// Orientation-only suits (many stream nothing else) and suits with a gyro but no accelerometer.
+TEST(SuitRecording, TakesTheGyroAndTheAccelerometerAsOptionalTriples) {
+  SuitRecording rec;
+  LoadError err;
+  ASSERT_TRUE(
+      parse_suit_recording("t,a.qw,a.qx,a.qy,a.qz,b.qw,b.qx,b.qy,b.qz,b.gyr_x,b.gyr_y,b.gyr_z\n"
+                           "0,1,0,0,0,0,1,0,0,0.5,0.25,0.125\n",
+                           &rec, &err))
+      << err.message;
+  ASSERT_EQ(rec.segment_count(), 2);
+  EXPECT_EQ(rec.has_gyro, (std::vector<uint8_t>{0, 1}));
+  EXPECT_EQ(rec.has_acc, (std::vector<uint8_t>{0, 0}));
+  EXPECT_EQ(rec.at(0, 0).gyr_rad_s[0], 0);
+  EXPECT_EQ(rec.at(0, 1).q_wxyz[1], 1);
+  EXPECT_EQ(rec.at(0, 1).gyr_rad_s[2], 0.125);
+}
+
 TEST(SuitRecording, RejectsBadHeaders) {
   SuitRecording rec;
   LoadError err;
   EXPECT_FALSE(parse_suit_recording("time,a.qw\n", &rec, &err));
   EXPECT_EQ(err.line, 1);
-  EXPECT_FALSE(parse_suit_recording("t,a.qw,a.qx,a.qy,a.qz\n", &rec, &err));  // fields missing
+  EXPECT_FALSE(parse_suit_recording("t,a.qw,a.qx,a.qz\n", &rec, &err));  // a field missing
   EXPECT_EQ(err.line, 1);
-  EXPECT_NE(err.message.find("lacks field gyr_x"), std::string::npos) << err.message;
+  EXPECT_NE(err.message.find("lacks field qy"), std::string::npos) << err.message;
+  EXPECT_FALSE(parse_suit_recording("t,a.qw,a.qx,a.qy,a.qz,a.gyr_x,a.gyr_y\n", &rec, &err));
+  EXPECT_NE(err.message.find("only part of gyr_x,gyr_y,gyr_z"), std::string::npos) << err.message;
   EXPECT_FALSE(parse_suit_recording("t,a.qw,a.qw\n", &rec, &err));
   EXPECT_FALSE(parse_suit_recording("t,a.speed\n", &rec, &err));
   EXPECT_FALSE(parse_suit_recording("t,nodot\n", &rec, &err));

@@ -34,11 +34,17 @@ std::vector<Eigen::Quaterniond> sensor_track(const io::SuitRecording& recording,
 std::vector<RecordedHinge> calibrate_recording_hinges(const io::SuitRecording& recording,
                                                       int first_row, int rows,
                                                       const AxisFitSettings& settings) {
+  return calibrate_recording_hinges(recording, sensor_of_segment(recording), first_row, rows,
+                                    settings);
+}
+
+std::vector<RecordedHinge> calibrate_recording_hinges(const io::SuitRecording& recording,
+                                                      const std::vector<int>& sensor, int first_row,
+                                                      int rows, const AxisFitSettings& settings) {
   std::vector<RecordedHinge> out;
   const int begin = std::max(0, first_row);
   const int end = rows > 0 ? std::min(recording.row_count(), begin + rows) : recording.row_count();
-  if (end <= begin) return out;
-  const std::vector<int> sensor = sensor_of_segment(recording);
+  if (end <= begin || int(sensor.size()) != topologies::kSuit23Count) return out;
   for (int i = 1; i < topologies::kSuit23Count; ++i) {
     const JointSpec& joint = topologies::kSuit23Joints[i];
     const int parent = topologies::kSuit23[i].parent;
@@ -46,6 +52,8 @@ std::vector<RecordedHinge> calibrate_recording_hinges(const io::SuitRecording& r
     RecordedHinge h;
     h.segment = topologies::kSuit23[i].name;
     h.parent = topologies::kSuit23[parent].name;
+    h.segment_index = i;
+    h.parent_index = parent;
     const auto q_parent = sensor_track(recording, sensor[parent], begin, end);
     const auto q_child = sensor_track(recording, sensor[i], begin, end);
     h.fit = fit_hinge_between_sensors(q_parent, q_child, settings);

@@ -1,4 +1,4 @@
-add_executable(suitkf main.cpp args.cpp cmd_edit.cpp cmd_calibrate.cpp cmd_bench.cpp cmd_bench_accuracy.cpp cmd_figures.cpp cmd_export.cpp
+add_executable(suitkf main.cpp args.cpp cmd_edit.cpp cmd_calibrate.cpp recording_input.cpp cmd_bench.cpp cmd_bench_accuracy.cpp cmd_figures.cpp cmd_export.cpp
                cmd_view.cpp)
 target_compile_definitions(suitkf PRIVATE SUITKF_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(suitkf PRIVATE suitkf::edit suitkf::calibration suitkf::metrics suitkf::bench suitkf::io suitkf::plot suitkf::log

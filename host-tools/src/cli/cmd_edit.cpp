@@ -12,13 +12,17 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "recording_input.hpp"
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/calibration/suit_calibration.hpp"
 #include "suitkf/edit/clip_axis_fit.hpp"
 #include "suitkf/edit/clip_filter.hpp"
 #include "suitkf/edit/clip_noise.hpp"
 #include "suitkf/edit/clip_splice.hpp"
 #include "suitkf/estimator/device_defaults.hpp"
+#include "suitkf/estimator/topologies/suit23.hpp"
+#include "suitkf/estimator/topologies/suit23_joints.hpp"
 #include "suitkf/io/joint_file.hpp"
 #include "suitkf/log/log_export.hpp"
 #include "suitkf/log/log_reader.hpp"
@@ -30,8 +34,14 @@ namespace suitkf::cli {
 namespace {
 
 constexpr const char* kEditUsage =
-    "usage: suitkf edit IN.bvh|IN.skflog -o OUT.bvh [options]\n"
-    "  IN is a BVH clip or a suitkf log (its first suit, on the suit's skeleton)\n"
+    "usage: suitkf edit IN.bvh|IN.skflog|IN.csv -o OUT.bvh [options]\n"
+    "  IN is a BVH clip, a suitkf log (its first suit, on the suit's skeleton), or a recording\n"
+    "  of any suit (docs/recording_format.md) on the suit's skeleton:\n"
+    "  --map MAP           which segment each recorded sensor sits on, and the recording's up\n"
+    "                      axis (default: data/suit's sensor names, Z up)\n"
+    "  --calibration CAL   the wearer's calibration (suitkf calibrate -o): the mountings, and\n"
+    "                      the hinge axes it fitted as the joints (default: the sensors taken\n"
+    "                      as aligned with their segments, which no worn suit is)\n"
     "  --uncertainty U     measurement uncertainty (variance per quaternion component);\n"
     "                      0 reproduces the input, larger is smoother (default 0.005)\n"
     "  --position-uncertainty V\n"
@@ -129,7 +139,8 @@ void print_hinge_figures(const bvh::Clip& truth, const metrics::QuatSeq& q_truth
 }
 
 void print_report(const bvh::Clip& truth, const bvh::Clip& input, const bvh::Clip& output,
-                  bool has_truth, double rate_hz, const edit::ClipUnits& units) {
+                  bool has_truth, double rate_hz, const edit::ClipUnits& units,
+                  const std::vector<JointSpec>& joints_used) {
   const int joints = static_cast<int>(truth.joints.size());
   const auto q_truth = metrics::clip_local_rotations(truth),
              q_in = metrics::clip_local_rotations(input),
@@ -155,6 +166,40 @@ void print_report(const bvh::Clip& truth, const bvh::Clip& input, const bvh::Cli
   }
   std::printf("%-34s %12s %12.3f\n", "RMS change from input (deg)", "",
               metrics::rms_angle_deg(q_in, q_out, joints));
+  if (int(joints_used.size()) == joints)
+    std::printf("%-34s %12.3f %12.3f\n", "DOF violation, hinges (deg)",
+                metrics::constraint_figures(q_in, joints_used).dof_violation_rms_deg,
+                metrics::constraint_figures(q_out, joints_used).dof_violation_rms_deg);
+}
+
+// A recording (docs/recording_format.md) as a clip on the suit's skeleton, with the
+// calibration's mountings and its fitted hinge axes as the joints (into *joints; empty without
+// a calibration). false after one error line.
+bool load_recording(const std::string& path, const std::optional<std::string>& map_path,
+                    const std::optional<std::string>& calibration_path, bvh::Clip* clip,
+                    std::vector<JointSpec>* joints) {
+  RecordingInput input;
+  if (!load_recording_input("edit", path, map_path, &input)) return false;
+  firmware::CalibrationRecord record;
+  std::string error;
+  if (calibration_path) {
+    if (!calibration::read_calibration_file(
+            *calibration_path, calibration::boards_suit().topology_hash, &record, &error)) {
+      std::fprintf(stderr, "suitkf edit: %s\n", error.c_str());
+      return false;
+    }
+    input.on_suit.calibration = &record;
+    *joints = edit::calibrated_joints(topologies::kSuit23Joints, topologies::kSuit23Count, &record);
+  }
+  if (!edit::recording_to_clip(input.on_suit, clip, &error)) {
+    std::fprintf(stderr, "suitkf edit: %s: %s\n", path.c_str(), error.c_str());
+    return false;
+  }
+  return true;
+}
+
+bool is_recording_path(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
 }
 
 // The joints the run uses (overrides, or the clip's defaults) as a joint file.
@@ -235,7 +280,7 @@ int run_edit(int argc, char** argv) {
   const bool show_progress = !args.take_flag("--quiet") && isatty(STDERR_FILENO);
   std::optional<std::string> out_path, uncertainty, position_uncertainty, process_noise, noise_deg,
       sensor_noise, joint_noise, seed, constraints, fit_axes, write_joints, stage, weight, contact,
-      smoother, transition, at, length;
+      smoother, transition, at, length, map_path, calibration_path;
   if (!args.take_value("-o", &out_path, &error) ||
       !args.take_value("--uncertainty", &uncertainty, &error) ||
       !args.take_value("--position-uncertainty", &position_uncertainty, &error) ||
@@ -252,7 +297,9 @@ int run_edit(int argc, char** argv) {
       !args.take_value("--contact", &contact, &error) ||
       !args.take_value("--smoother", &smoother, &error) ||
       !args.take_value("--transition", &transition, &error) ||
-      !args.take_value("--at", &at, &error) || !args.take_value("--length", &length, &error))
+      !args.take_value("--at", &at, &error) || !args.take_value("--length", &length, &error) ||
+      !args.take_value("--map", &map_path, &error) ||
+      !args.take_value("--calibration", &calibration_path, &error))
     return usage_error(error);
   const bool report = args.take_flag("--report");
   std::vector<std::string> positional;
@@ -305,7 +352,16 @@ int run_edit(int argc, char** argv) {
 
   const std::string& in_path = positional[0];
   bvh::ParseResult parsed;
-  if (!load_input(in_path, &parsed.clip, &options.units)) return 2;
+  const bool recording = is_recording_path(in_path);
+  if ((map_path || calibration_path) && !recording)
+    return usage_error("--map and --calibration are for a recording (IN.csv)");
+  std::vector<JointSpec> calibrated;
+  if (recording) {
+    if (!load_recording(in_path, map_path, calibration_path, &parsed.clip, &calibrated)) return 2;
+    options.units.metres_per_unit = 0.01;  // the suit's skeleton in centimetres
+  } else if (!load_input(in_path, &parsed.clip, &options.units)) {
+    return 2;
+  }
   std::optional<std::pair<int, int>> transition_frames;  // at, length
   if (transition) {
     unsigned long long at_frame = 0, frames = 0;
@@ -330,6 +386,9 @@ int run_edit(int argc, char** argv) {
   options.settings.rate_hz = float(1.0 / truth.frame_time_s);
 
   if (!(constraints && *constraints == "off")) options.constraints = true;
+  // The calibration's axes are the wearer's joints, as a joint file is (a file still wins).
+  if (!calibrated.empty() && !(constraints && *constraints != "default"))
+    options.joint_overrides = calibrated;
   if (constraints && *constraints != "off" && *constraints != "default") {
     if (!load_joint_overrides(*constraints, truth, options.units, &options.joint_overrides))
       return 2;
@@ -353,7 +412,8 @@ int run_edit(int argc, char** argv) {
   }
   if (contact && *contact != "auto" && *contact != "off")
     return usage_error("--contact takes auto or off");
-  options.contacts = !(contact && *contact == "off");
+  // A recording of orientations has no root position for the contacts to hold.
+  options.contacts = contact ? *contact == "auto" : !recording;
   if (smoother && *smoother != "rts" && *smoother != "none")
     return usage_error("--smoother takes rts or none");
   // A transition is offline editing: the smoother (no lag) is its default.
@@ -396,7 +456,9 @@ int run_edit(int argc, char** argv) {
     if (fit)
       std::printf("joint axes fitted to the input's motion:\n%s\n",
                   edit::describe_axis_fits(input, fits).c_str());
-    print_report(truth, input, output, sigma_deg > 0, options.settings.rate_hz, options.units);
+    print_report(truth, input, output, sigma_deg > 0, options.settings.rate_hz, options.units,
+                 options.joint_overrides.empty() ? edit::default_joint_specs(input, options.units)
+                                                 : options.joint_overrides);
   }
   return 0;
 }

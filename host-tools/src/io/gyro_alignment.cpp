@@ -29,6 +29,8 @@ std::vector<GyroAlignment> fit_gyro_alignment(const SuitRecording& rec) {
   std::vector<GyroAlignment> out(rec.segment_count());
   const int rows = rec.row_count();
   for (int seg = 0; seg < rec.segment_count(); ++seg) {
+    // A segment without gyro columns keeps the identity (its zero rates rotate to zero).
+    if (size_t(seg) < rec.has_gyro.size() && !rec.has_gyro[size_t(seg)]) continue;
     std::vector<Vec3<double>> rate_q, rate_g;
     Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
     for (int r = 0; r + 1 < rows; ++r) {

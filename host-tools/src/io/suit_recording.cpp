@@ -96,12 +96,24 @@ bool parse_header(const std::string& line, SuitRecording* out, std::vector<Colum
     columns->push_back(Column{s, f});
   }
   if (out->segment_count() == 0) return fail(err, 1, "header: no segment columns");
-  for (int s = 0; s < out->segment_count(); ++s)
-    for (int f = 0; f < kFieldsPerSegment; ++f)
+  // The orientation is required; the gyro and the accelerometer are optional, each as a whole
+  // triple (a suit that streams orientations only, as many do, is a valid recording).
+  for (int s = 0; s < out->segment_count(); ++s) {
+    for (int f = 0; f < 4; ++f)
       if (!seen[s][f])
         return fail(
             err, 1,
             "header: segment \"" + out->segment_names[s] + "\" lacks field " + kFieldNames[f]);
+    for (int group = 4; group < kFieldsPerSegment; group += 3) {
+      const int present = seen[s][group] + seen[s][group + 1] + seen[s][group + 2];
+      if (present != 0 && present != 3)
+        return fail(err, 1,
+                    "header: segment \"" + out->segment_names[s] + "\" has only part of " +
+                        (group == 4 ? "gyr_x,gyr_y,gyr_z" : "acc_x,acc_y,acc_z"));
+    }
+    out->has_gyro.push_back(seen[s][4] ? 1 : 0);
+    out->has_acc.push_back(seen[s][7] ? 1 : 0);
+  }
   return true;
 }
 

@@ -19,7 +19,9 @@ Eigen::Quaterniond world_rotation(const protocol::SegmentPose& s) {
   return q.norm() > 0.5 ? q.normalized() : Eigen::Quaterniond::Identity();
 }
 
-bvh::Clip skeleton(const KnownTopology& suit) {
+}  // namespace
+
+bvh::Clip suit_skeleton(const KnownTopology& suit) {
   using bvh::Channel;
   bvh::Clip clip;
   int channels = 0;
@@ -49,6 +51,8 @@ bvh::Clip skeleton(const KnownTopology& suit) {
   }
   return clip;
 }
+
+namespace {
 
 double frame_time(const PoseStream& stream, double requested) {
   if (requested > 0) return requested;
@@ -88,7 +92,7 @@ void write_frame(bvh::Clip& clip, int frame, const protocol::PoseFrame& pose,
 
 BvhExport poses_to_bvh(const PoseStream& stream, const KnownTopology& suit, double frame_time_s) {
   BvhExport out;
-  out.clip = skeleton(suit);
+  out.clip = suit_skeleton(suit);
   out.clip.frame_time_s = frame_time(stream, frame_time_s);
   // One BVH frame per device sequence number from the first to the last received; a restart
   // (sequence backwards) simply continues counting from where the previous run stopped.

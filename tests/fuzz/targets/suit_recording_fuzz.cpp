@@ -49,16 +49,32 @@ void append_number(std::string* out, double v) {
   out->append(buf, p);
 }
 
+// Whether the recording has field f of segment seg (the gyro and accelerometer are optional).
+bool has_field(const SuitRecording& r, int seg, int f) {
+  return f < 4 ||
+         (f < 7 ? r.has_gyro[static_cast<size_t>(seg)] : r.has_acc[static_cast<size_t>(seg)]);
+}
+
+int field_count(const SuitRecording& r) {
+  int n = 0;
+  for (int seg = 0; seg < r.segment_count(); ++seg)
+    for (int f = 0; f < 10; ++f) n += has_field(r, seg, f);
+  return n;
+}
+
 std::string write_csv(const SuitRecording& r) {
   std::string out = "t";
-  for (const std::string& name : r.segment_names) {
-    for (const char* f : kFields) out += "," + name + "." + f;
+  for (int seg = 0; seg < r.segment_count(); ++seg) {
+    for (int f = 0; f < 10; ++f)
+      if (has_field(r, seg, f))
+        out += "," + r.segment_names[static_cast<size_t>(seg)] + "." + kFields[f];
   }
   out += "\n";
   for (int row = 0; row < r.row_count(); ++row) {
     append_number(&out, r.time_s[static_cast<size_t>(row)]);
     for (int seg = 0; seg < r.segment_count(); ++seg) {
       for (int f = 0; f < 10; ++f) {
+        if (!has_field(r, seg, f)) continue;
         out += ",";
         append_number(&out, *field(r.at(row, seg), f));
       }
@@ -141,7 +157,7 @@ void check_columns(const std::string& text, const SuitRecording& rec) {
     FUZZ_CHECK(seg >= 0 && f >= 0);
     columns.emplace_back(seg, f);
   }
-  FUZZ_CHECK(columns.size() == 10 * static_cast<size_t>(rec.segment_count()));
+  FUZZ_CHECK(columns.size() == static_cast<size_t>(field_count(rec)));
   FUZZ_CHECK(lines.size() == static_cast<size_t>(rec.row_count()) + 1);
   for (int row = 0; row < rec.row_count(); ++row) {
     const std::vector<std::string> fields = split(lines[static_cast<size_t>(row) + 1]);
@@ -182,12 +198,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FUZZ_CHECK(names.size() == rec.segment_names.size());
   FUZZ_CHECK(names.count("") == 0);
   FUZZ_CHECK(rec.row_count() == rows);
+  FUZZ_CHECK(rec.has_gyro.size() == rec.segment_names.size());
+  FUZZ_CHECK(rec.has_acc.size() == rec.segment_names.size());
   FUZZ_CHECK(rec.samples.size() ==
              static_cast<size_t>(rec.row_count()) * static_cast<size_t>(rec.segment_count()));
   for (int row = 0; row < rec.row_count(); ++row) {
     FUZZ_CHECK(std::isfinite(rec.time_s[static_cast<size_t>(row)]));
     for (int seg = 0; seg < rec.segment_count(); ++seg) {
-      for (int f = 0; f < 10; ++f) FUZZ_CHECK(std::isfinite(*field(rec.at(row, seg), f)));
+      for (int f = 0; f < 10; ++f) {
+        FUZZ_CHECK(std::isfinite(*field(rec.at(row, seg), f)));
+        if (!has_field(rec, seg, f)) FUZZ_CHECK(*field(rec.at(row, seg), f) == 0.0);
+      }
     }
   }
 
@@ -198,6 +219,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string csv = write_csv(rec);
   FUZZ_CHECK(parse_suit_recording(csv, &back, &back_err));
   FUZZ_CHECK(back.segment_names == rec.segment_names);
+  FUZZ_CHECK(back.has_gyro == rec.has_gyro && back.has_acc == rec.has_acc);
   FUZZ_CHECK(back.row_count() == rec.row_count());
   for (int row = 0; row < rec.row_count(); ++row) {
     FUZZ_CHECK(

@@ -16,12 +16,20 @@ namespace suitkf::calibration {
 
 struct RecordedHinge {
   std::string segment, parent;  // suit23 names
+  int segment_index = -1, parent_index = -1;
   SensorHingeFit fit;
   double uncalibrated_violation_rms_deg = 0;
 };
 
-// Rows [first_row, first_row + rows) of the recording (rows <= 0: to the end).
+// Rows [first_row, first_row + rows) of the recording (rows <= 0: to the end); the sensors on
+// the suit23 segments by data/suit's names (io::suit23_segment_for).
 std::vector<RecordedHinge> calibrate_recording_hinges(const io::SuitRecording& recording,
+                                                      int first_row, int rows,
+                                                      const AxisFitSettings& settings = {});
+// The same with the recording's sensor on each suit23 segment given (-1: none), as a sensor map
+// resolves it (io/sensor_map.hpp); RecordedHinge::segment_index names the child segment.
+std::vector<RecordedHinge> calibrate_recording_hinges(const io::SuitRecording& recording,
+                                                      const std::vector<int>& sensor_of_segment,
                                                       int first_row, int rows,
                                                       const AxisFitSettings& settings = {});
 

@@ -13,9 +13,9 @@
 namespace suitkf::io {
 
 struct GyroAlignment {
-  Quat<double> q_orientation_gyro;      // maps gyro axes to the orientation's sensor axes
-  double residual_unaligned_rad_s = 0;  // RMS |rate from q - gyro| before the fit
-  double residual_aligned_rad_s = 0;    // and after
+  Quat<double> q_orientation_gyro{1, 0, 0, 0};  // maps gyro axes to the orientation's sensor axes
+  double residual_unaligned_rad_s = 0;          // RMS |rate from q - gyro| before the fit
+  double residual_aligned_rad_s = 0;            // and after
 };
 
 // One alignment per segment of the recording. The rate from quaternions between rows r and r+1

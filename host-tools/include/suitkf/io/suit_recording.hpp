@@ -2,12 +2,14 @@
 // README.md describes the columns).
 //
 // Host-side code: allocates freely; errors are values (nothing throws). Format:
-//   line 1: "t" followed by <segment>.<field> for the fields qw,qx,qy,qz,gyr_x,gyr_y,gyr_z,
-//           acc_x,acc_y,acc_z of every segment (any column order; every segment needs all ten);
+//   line 1: "t" followed by <segment>.<field> for the fields qw,qx,qy,qz (required),
+//           gyr_x,gyr_y,gyr_z and acc_x,acc_y,acc_z (each triple optional, whole or absent) of
+//           every segment, in any column order (docs/recording_format.md);
 //   line 2..: one row per sample, comma-separated decimal numbers, all finite.
 // Line endings LF or CRLF; blank lines are ignored; line numbers in errors are 1-based.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,9 @@ struct SuitRecording {
     double acc_m_s2[3];   // sensor frame
   };
   std::vector<Sample> samples;  // row-major: samples[row * segment_count() + seg]
+  // Per segment: 1 when the recording has its gyro / accelerometer columns (else those fields
+  // of its samples are zero).
+  std::vector<uint8_t> has_gyro, has_acc;
 
   int segment_count() const { return static_cast<int>(segment_names.size()); }
   int row_count() const { return static_cast<int>(time_s.size()); }

@@ -21,6 +21,10 @@ struct BvhExport {
   int filled_frames = 0;  // frames inserted for sequence gaps
 };
 
+// The suit's skeleton as a BVH clip without frames (the channel layout above, end sites on the
+// leaves).
+bvh::Clip suit_skeleton(const KnownTopology& suit);
+
 // frame_time_s <= 0: taken from the hello's nominal rate, else from the device timestamps.
 BvhExport poses_to_bvh(const PoseStream& stream, const KnownTopology& suit, double frame_time_s);
 std::string poses_to_csv(const PoseStream& stream, const KnownTopology& suit);
