@@ -12,6 +12,9 @@ suitkf_add_test(discontinuity_test SOURCES discontinuity_test.cpp LIBS suitkf::e
 suitkf_add_test(clip_splice_test SOURCES clip_splice_test.cpp LIBS suitkf::edit suitkf::metrics LABELS unit)
 suitkf_add_test(axis_fit_test SOURCES axis_fit_test.cpp LIBS suitkf::calibration LABELS unit)
 suitkf_add_test(sensor_hinge_fit_test SOURCES sensor_hinge_fit_test.cpp LIBS suitkf::calibration LABELS unit)
+suitkf_add_test(sensor_map_test SOURCES sensor_map_test.cpp LIBS suitkf::io LABELS unit)
+suitkf_add_test(suit_calibration_test SOURCES suit_calibration_test.cpp
+                LIBS suitkf::calibration suitkf::edit suitkf::metrics LABELS unit)
 suitkf_add_test(joint_file_test SOURCES joint_file_test.cpp LIBS suitkf::io LABELS unit)
 suitkf_add_test(log_test SOURCES log_test.cpp LIBS suitkf::log LABELS unit)
 suitkf_add_test(log_export_test SOURCES log_export_test.cpp LIBS suitkf::log LABELS unit)

@@ -211,6 +211,122 @@ TEST(CalibrateCli, FitsTheRecordedKneesAndRefusesTheElbowsWithTheReason) {
   EXPECT_EQ(run_cli("calibrate /nonexistent.csv").exit_code, 2);
 }
 
+// "NAME  before uncalibrated  after calibrated" of suitkf calibrate's DOF table.
+std::pair<double, double> dof_row(const std::string& output, const std::string& name) {
+  const size_t at = output.find("  " + name + " ");
+  std::pair<double, double> v{-1, -1};
+  if (at == std::string::npos) return v;
+  std::sscanf(output.c_str() + at + name.size() + 2, "%lf uncalibrated %lf calibrated", &v.first,
+              &v.second);
+  return v;
+}
+
+// The whole calibration of the real recording: the still rows at its start (its sensors' fusion
+// settles over the first half second, and the command refuses those rows), the heading from the
+// knees, and suitkf edit replaying the written calibration.
+TEST(CalibrateCli, CalibratesTheRecordingFromItsStillStartAndEditReplaysIt) {
+  const std::string rec = std::string(SUITKF_DATA_DIR) + "/suit/qmt_fullbody_16imu_100hz.csv";
+  const std::string map = std::string(SUITKF_DATA_DIR) + "/suit/qmt_fullbody_16imu.map";
+  const std::string cal = temp_path("qmt.skcal");
+  std::remove(cal.c_str());
+  const CliRun settling =
+      run_cli("calibrate " + rec + " --map " + map + " --pose-frames 0:100 -o " + cal);
+  EXPECT_EQ(settling.exit_code, 1) << settling.output;
+  EXPECT_NE(settling.output.find("moved during the pose"), std::string::npos) << settling.output;
+  EXPECT_NE(settling.output.find("nothing written"), std::string::npos) << settling.output;
+  EXPECT_FALSE(std::ifstream(cal).good());
+
+  const CliRun r =
+      run_cli("calibrate " + rec + " --map " + map + " --pose-frames 100:200 -o " + cal);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("the wearer faced"), std::string::npos) << r.output;
+  for (const char* knee : {"RightLowerLeg", "LeftLowerLeg"}) {
+    const auto [before, after] = dof_row(r.output, knee);
+    EXPECT_GT(before, 40) << knee << "\n" << r.output;  // raw sensor frames: far off any hinge
+    EXPECT_LT(after, 0.3 * before) << knee << "\n" << r.output;
+  }
+
+  const std::string out = temp_path("qmt.bvh");
+  const CliRun edit = run_cli("edit " + rec + " --map " + map + " --calibration " + cal + " -o " +
+                              out + " --report");
+  ASSERT_EQ(edit.exit_code, 0) << edit.output;
+  EXPECT_NE(edit.output.find("DOF violation, hinges"), std::string::npos) << edit.output;
+  const bvh::Clip clip = read(out);
+  EXPECT_EQ(clip.frame_count, 10000);
+  EXPECT_EQ(clip.joints.size(), 23u);
+  EXPECT_EQ(clip.joints[0].name, "Pelvis");
+  EXPECT_NEAR(clip.frame_time_s, 0.01, 1e-9);
+
+  // Bad input: one line with the reason, exit 2.
+  std::ifstream in(cal, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes[30] = char(bytes[30] ^ 1);
+  const std::string corrupt = temp_path("corrupt.skcal");
+  std::ofstream(corrupt, std::ios::binary) << bytes;
+  const CliRun bad = run_cli("edit " + rec + " --calibration " + corrupt + " -o " + out);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("corrupt"), std::string::npos) << bad.output;
+  const std::string wrong_map = temp_path("wrong.map");
+  std::ofstream(wrong_map) << "up z\nsensor hip Pelvis\nsensor tail L5\n";
+  const CliRun missing =
+      run_cli("calibrate " + rec + " --map " + wrong_map + " --pose-frames 100:200");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("\"tail\" is not in the recording"), std::string::npos)
+      << missing.output;
+  const std::string clip_path = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
+  EXPECT_EQ(run_cli("edit " + clip_path + " --map " + map + " -o " + out).exit_code, 2);
+  EXPECT_EQ(run_cli("calibrate " + rec + " -o " + cal).exit_code, 2);  // -o needs the pose
+  EXPECT_EQ(run_cli("calibrate " + rec + " --pose-frames 100:20000").exit_code, 2);
+}
+
+// Any suit: four orientation-only sensors of the left leg under other names, in another column
+// order, with their own map (a lower-body suit), calibrate as the full suit's do.
+TEST(CalibrateCli, ALowerBodySuitOfOrientationsOnlyCalibratesWithItsOwnMap) {
+  const std::string rec = std::string(SUITKF_DATA_DIR) + "/suit/qmt_fullbody_16imu_100hz.csv";
+  std::ifstream in(rec);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) header.push_back(c);
+  }
+  const std::vector<std::pair<std::string, std::string>> keep = {{"lower_leg_left", "imu_c"},
+                                                                 {"hip", "imu_a"},
+                                                                 {"foot_left", "imu_d"},
+                                                                 {"upper_leg_left", "imu_b"}};
+  std::vector<size_t> columns;
+  std::string text = "t";
+  for (const auto& [from, to] : keep)
+    for (const char* f : {"qw", "qx", "qy", "qz"}) {
+      columns.push_back(
+          size_t(std::find(header.begin(), header.end(), from + "." + f) - header.begin()));
+      text += "," + to + "." + f;
+    }
+  text += "\n";
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    text += cells[0];
+    for (size_t c : columns) text += "," + cells[c];
+    text += "\n";
+  }
+  const std::string csv = temp_path("lower_body.csv"), map = temp_path("lower_body.map");
+  std::ofstream(csv) << text;
+  std::ofstream(map) << "topology suit23\nup z\nsensor imu_a Pelvis\nsensor imu_b LeftUpperLeg\n"
+                        "sensor imu_c LeftLowerLeg\nsensor imu_d LeftFoot\n";
+  const CliRun r = run_cli("calibrate " + csv + " --map " + map + " --pose-frames 100:200 -o " +
+                           temp_path("lower_body.skcal"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("from 1 fitted hinges"), std::string::npos) << r.output;
+  const auto [before, after] = dof_row(r.output, "LeftLowerLeg");
+  EXPECT_LT(after, 0.3 * before) << r.output;
+  const CliRun edit = run_cli("edit " + csv + " --map " + map + " --calibration " +
+                              temp_path("lower_body.skcal") + " -o " + temp_path("lower_body.bvh"));
+  EXPECT_EQ(edit.exit_code, 0) << edit.output;
+}
+
 TEST(EditCli, SensorNoiseTuningSmoothesTheNoisyInputToo) {
   const std::string in = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
   const CliRun r = run_cli("edit " + in + " -o " + temp_path("sensor_noise.bvh") +
