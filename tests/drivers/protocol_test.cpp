@@ -280,6 +280,13 @@ TEST(SuitLink, EncoderRejectsOutOfRangeFieldsAndSmallBuffers) {
   c.command.axis = 0;
   c.command.segment = kAllSegments;
   EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "one joint at a time";
+  // A facing: finite, within half a turn either way.
+  c.command = Command{};
+  c.command.code = CommandCode::kSetFacing;
+  for (const float ok : {0.0f, -3.14159265f, 3.14159265f, 1.5f})
+    EXPECT_EQ((c.command.value = ok, encode_message(c, span).status), Status::kOk) << ok;
+  for (const float bad : {3.2f, -4.0f, 1.0f / 0.0f, 0.0f / 0.0f})
+    EXPECT_EQ((c.command.value = bad, encode_message(c, span).status), Status::kBadField) << bad;
 }
 
 // --- Streaming decoder: resynchronisation and errors ---------------------------------------------

@@ -567,6 +567,72 @@ TEST(DeviceLoop, TheCalibrationIsKeptAcrossARestartAndACorruptOneIsRefused) {
   std::remove(path.c_str());
 }
 
+// The wearer stands in the N-pose facing 0.7 rad off the model's forward: the pose alone solves
+// mountings turned by that facing (a pose senses gravity only); SetFacing turns them back onto
+// the true ones, once however often it is sent, and the next boot has them.
+TEST(DeviceLoop, SetFacingTurnsThePosesMountingsToTheWearersFacingAndStoresThem) {
+  const std::string path = ::testing::TempDir() + "device_loop_facing.skcal";
+  std::remove(path.c_str());
+  constexpr double kFacing = 0.7;
+  const Quat<double> facing = axis_angle(0, 1, 0, kFacing);
+  const Quat<double> mount[3] = {axis_angle(1, 2, 3, 1.1), axis_angle(-2, 0.5, 1, 2.4),
+                                 axis_angle(0.3, -1, 0.2, 0.7)};
+  auto facing_pose = [&](int, hal::TimeUs t, std::vector<hal::SensorSample>* out) {
+    for (int s = 0; s < 3; ++s)
+      out->push_back(
+          sample(s, multiply(multiply(facing, to_quat(kChainNPose[s])), conjugate(mount[s])), t));
+  };
+  auto mounting = [](const Rig& rig, int s) {
+    return to_quat(rig.loop.estimation().model().segments[s].q_sensor_segment);
+  };
+  linux_board::FileConfigStore store(path);
+  {
+    Rig rig(facing_pose, true, kChainSuit, false, &store);
+    rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+    protocol::Command turn = command(protocol::CommandCode::kSetFacing, 2);
+    turn.value = float(kFacing);
+    rig.link.inject_command(turn);  // no pose calibrated yet: nothing to turn
+    rig.run(2);
+    ASSERT_EQ(rig.link.of_type(MessageType::kAck).size(), 2u);
+    EXPECT_EQ(rig.link.of_type(MessageType::kAck)[1].ack.result, protocol::AckResult::kBusy);
+    rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 3));
+    rig.run(kHoldFrames + 3);
+    for (int s = 0; s < 3; ++s)  // off by the facing, about the pose's vertical
+      EXPECT_NEAR(angle_between_rad(mounting(rig, s), mount[s]), kFacing, 1e-4) << s;
+    for (uint16_t token : {4, 5}) {  // twice: absolute, the second changes nothing
+      turn.token = token;
+      rig.link.inject_command(turn);
+      rig.run(2);
+      for (int s = 0; s < 3; ++s)
+        EXPECT_LT(angle_between_rad(mounting(rig, s), mount[s]), 1e-5) << s << " " << token;
+    }
+    const auto acks = rig.link.of_type(MessageType::kAck);
+    ASSERT_EQ(acks.size(), 5u);
+    EXPECT_EQ(acks[3].ack.result, protocol::AckResult::kOk);
+    EXPECT_EQ(acks[4].ack.result, protocol::AckResult::kOk);
+    for (int s = 0; s < 3; ++s)  // the published pose is the wearer's, facing and all
+      EXPECT_LT(angle_between_rad(from_q14(rig.poses().back().pose.segments[s]),
+                                  multiply(facing, to_quat(kChainNPose[s]))),
+                2e-4)
+          << s;
+    EXPECT_EQ(rig.loop.store_failures(), 0u);
+  }
+  {
+    Rig rig(facing_pose, true, kChainSuit, false, &store);  // the next boot
+    EXPECT_EQ(rig.loop.stored_calibration(), RecordStatus::kOk);
+    for (int s = 0; s < 3; ++s) EXPECT_LT(angle_between_rad(mounting(rig, s), mount[s]), 1e-5);
+    // Sent during the hold, the facing is the held pose's: applied with its solution.
+    rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+    rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 2));
+    protocol::Command turn = command(protocol::CommandCode::kSetFacing, 3);
+    turn.value = float(kFacing);
+    rig.link.inject_command(turn);
+    rig.run(kHoldFrames + 3);
+    for (int s = 0; s < 3; ++s) EXPECT_LT(angle_between_rad(mounting(rig, s), mount[s]), 1e-5);
+  }
+  std::remove(path.c_str());
+}
+
 TEST(DeviceLoop, CalibrationBeforeStartIsBusy) {
   Rig rig(all_sensors(), /*run_without_host=*/false);
   rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 3));

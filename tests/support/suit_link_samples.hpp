@@ -74,6 +74,7 @@ inline std::vector<protocol::Message> sample_messages() {
       {5, CommandCode::kCalibrateMounting, 0, 0.0f, CalibrationPose::kTPose},
       {0xFFFF, CommandCode::kRebootToBootloader, 0, 0.0f, CalibrationPose::kNPose,
        kBootloaderMagic},
+      {7, CommandCode::kSetFacing, 0, -2.25f},
   };
   for (const Command& c : commands) {
     Message m;

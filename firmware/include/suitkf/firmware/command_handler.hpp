@@ -19,6 +19,9 @@ struct StreamState {
   bool reboot = false;     // reboot to the bootloader once the Ack is out
   // The command's Ack comes later, from the loop (a mounting calibration, after the hold).
   bool ack_deferred = false;
+  // The wearer's calibration changed (an axis, the facing): the loop stores it once the
+  // frame boundary's commands are served.
+  bool calibration_changed = false;
 };
 
 template <class S, int N>
@@ -61,9 +64,16 @@ protocol::AckResult handle_command(const protocol::Command& cmd, bool run_withou
       state->ack_deferred = true;
       return AckResult::kOk;
     case CommandCode::kSetJointAxis:
-      return est->set_joint_axis(cmd.segment, cmd.axis, cmd.vector) == Status::kOk
-                 ? AckResult::kOk
-                 : AckResult::kBadArgument;
+      if (est->set_joint_axis(cmd.segment, cmd.axis, cmd.vector) != Status::kOk)
+        return AckResult::kBadArgument;
+      state->calibration_changed = true;
+      return AckResult::kOk;
+    case CommandCode::kSetFacing:
+      // No pose calibrated yet: nothing to turn (kBusy, as a calibration while idle).
+      if (est->set_facing(cmd.value) != Status::kOk) return AckResult::kBusy;
+      // A pose still held saves with its solution.
+      if (!est->calibrating()) state->calibration_changed = true;
+      return AckResult::kOk;
     case CommandCode::kRebootToBootloader:
       if (board == nullptr || !board->has_bootloader()) return AckResult::kUnsupported;
       state->reboot = true;

@@ -178,6 +178,10 @@ class DeviceLoop {
       }
     }
     command_count_ = 0;
+    if (state_.calibration_changed) {  // one store write per boundary, however many commands
+      state_.calibration_changed = false;
+      save_calibration();
+    }
     if (!state_.running && est_.calibrating()) {  // stopped during the hold
       est_.cancel_calibration();
       send_ack(calibration_command_, protocol::AckResult::kFailed);

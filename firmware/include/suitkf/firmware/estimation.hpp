@@ -23,6 +23,7 @@ class Estimation {
   Status configure(const SuitConfig& suit, const LoopConfig& config) {
     if (suit.segments == nullptr || suit.count <= 0 || suit.count > N) return Status::kBadArgument;
     suit_ = &suit;
+    posed_reference_ = nullptr;  // a new model: no pose solved on it yet
     Status st = model_.assign(suit.segments, suit.count);
     if (st != Status::kOk) return st;
     for (int i = 0; i < suit.count; ++i) {
@@ -151,6 +152,7 @@ class Estimation {
     if (reference == nullptr || calibration_ == Calibration::kHolding || hold_frames == 0)
       return false;
     calibration_reference_ = reference;
+    facing_pending_ = false;  // a new pose: the wearer may face anywhere in it
     calibration_left_ = hold_frames;
     calibration_min_count_ =
         static_cast<uint16_t>(static_cast<float>(hold_frames) * kCalibrationMinShare + 0.5f);
@@ -170,10 +172,35 @@ class Estimation {
         return Calibration::kFailed;
     }
     average_.solve(calibration_reference_, calibration_min_count_, &model_);
+    posed_reference_ = calibration_reference_;
+    for (int i = 0; i < model_.count; ++i)
+      posed_[i] = model_.segments[i].has_sensor && average_.count[i] >= calibration_min_count_;
+    facing_rad_ = 0.0f;
+    if (facing_pending_) {
+      facing_pending_ = false;
+      turn_to_facing(pending_facing_rad_);
+    }
     return reset() == Status::kOk ? Calibration::kDone : Calibration::kFailed;
   }
 
-  void cancel_calibration() { calibration_ = Calibration::kIdle; }
+  // The wearer's facing in the pose (protocol kSetFacing): while a pose is held it is kept for
+  // the pose's solution; after one, the mountings it solved are turned to it and the filter
+  // restarts on them. kBadArgument when no pose was calibrated since start (nothing to turn).
+  Status set_facing(float angle_rad) {
+    if (calibration_ == Calibration::kHolding) {
+      pending_facing_rad_ = angle_rad;
+      facing_pending_ = true;
+      return Status::kOk;
+    }
+    if (posed_reference_ == nullptr) return Status::kBadArgument;
+    turn_to_facing(angle_rad);
+    return reset();
+  }
+
+  void cancel_calibration() {
+    calibration_ = Calibration::kIdle;
+    facing_pending_ = false;
+  }
   bool calibrating() const { return calibration_ == Calibration::kHolding; }
 
   int count() const { return model_.count; }
@@ -187,6 +214,15 @@ class Estimation {
   bool dof_rows_on(int i) const { return use_constraints_ && constraints_.weights[i].dof; }
 
  private:
+  // From the facing the mountings have now to `angle_rad` (absolute: a repeat changes nothing).
+  void turn_to_facing(float angle_rad) {
+    const float delta = angle_rad - facing_rad_;
+    for (int i = 0; i < model_.count; ++i)
+      if (posed_[i])
+        turn_mounting_to_facing(posed_reference_[i], delta, model_.segments[i].q_sensor_segment);
+    facing_rad_ = angle_rad;
+  }
+
   void apply_weight(int segment) {
     ConstraintSettings c = constraint_settings_;
     c.weight = weight_[segment];
@@ -205,6 +241,12 @@ class Estimation {
   bool axes_measured_[N] = {};  // the joint's axes set on the wearer (table_two_axis_dof)
   PoseAverage<N> average_;
   const float (*calibration_reference_)[4] = nullptr;
+  // The last solved pose: its reference, the segments it solved, the facing they are turned to.
+  const float (*posed_reference_)[4] = nullptr;
+  bool posed_[N] = {};
+  float facing_rad_ = 0.0f;
+  bool facing_pending_ = false;  // a kSetFacing for the pose being held
+  float pending_facing_rad_ = 0.0f;
   uint32_t calibration_left_ = 0;
   uint16_t calibration_min_count_ = 0;
   Calibration calibration_ = Calibration::kIdle;

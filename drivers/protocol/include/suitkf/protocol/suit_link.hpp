@@ -185,6 +185,13 @@ enum class CommandCode : uint8_t {
   // a unit vector (the functional calibration's, suitkf sim --calibrate). Since firmware 0.2; an
   // older device counts it as a receive error and sends no Ack.
   kSetJointAxis = 7,
+  // value: the wearer's facing in the calibration pose, radians about the vertical (+Y) from the
+  // model's forward (+Z), |value| <= pi: the device turns the mountings of its last (or its
+  // holding) CalibrateMounting to it. A still pose senses gravity only, never the facing; the
+  // host finds it from the functional motion's hinges (calibration/wearer_facing.hpp). Absolute,
+  // so sending it twice is sending it once. Since firmware 0.3; an older device counts it as a
+  // receive error and sends no Ack.
+  kSetFacing = 8,
 };
 
 enum class CalibrationPose : uint8_t {
@@ -198,7 +205,8 @@ struct Command {
   uint16_t token = 0;  // chosen by the host, echoed in the Ack
   CommandCode code = CommandCode::kStart;
   uint8_t segment = 0;  // kSetUncertainty, kSetConstraintWeight: index or kAllSegments
-  float value = 0.0f;   // kSetUncertainty, kSetConstraintWeight: finite, >= 0 (IEEE-754 binary32)
+  float value = 0.0f;   // kSetUncertainty, kSetConstraintWeight: finite, >= 0 (IEEE-754 binary32);
+                        // kSetFacing: finite, |value| <= kMaxFacingRad
   CalibrationPose pose = CalibrationPose::kNPose;  // kCalibrateMounting
   uint32_t magic = 0;                              // kRebootToBootloader
   uint8_t axis = 0;                                // kSetJointAxis: 0 or 1
@@ -207,6 +215,8 @@ struct Command {
 
 // A joint axis sent as a command is unit when its norm is within this of 1.
 inline constexpr float kAxisUnitTolerance = 1e-3f;
+// The largest facing angle (pi, with float's rounding of it allowed).
+inline constexpr float kMaxFacingRad = 3.1416f;
 
 constexpr size_t command_payload_size(CommandCode code) {
   switch (code) {
@@ -222,6 +232,8 @@ constexpr size_t command_payload_size(CommandCode code) {
       return kCommandFixedSize + 4;
     case CommandCode::kSetJointAxis:
       return kCommandFixedSize + 1 + 1 + 3 * 4;
+    case CommandCode::kSetFacing:
+      return kCommandFixedSize + 4;
   }
   return 0;  // not a command code
 }
@@ -386,7 +398,7 @@ class Reader {
 
 namespace link_detail {
 
-constexpr bool valid_command_code(uint8_t c) { return c >= 1 && c <= 7; }
+constexpr bool valid_command_code(uint8_t c) { return c >= 1 && c <= 8; }
 constexpr bool valid_ack_result(uint8_t r) { return r <= 4; }
 constexpr bool valid_segment_index(uint8_t s) { return s < kMaxSegments || s == kAllSegments; }
 
@@ -509,6 +521,11 @@ inline Status check_command_fields(const Command& m) {
       return norm2 >= 1.0f - tolerance && norm2 <= 1.0f + tolerance ? Status::kOk
                                                                     : Status::kBadField;
     }
+    case CommandCode::kSetFacing:
+      return wire::bits_finite(wire::float_bits(m.value)) && m.value >= -kMaxFacingRad &&
+                     m.value <= kMaxFacingRad
+                 ? Status::kOk
+                 : Status::kBadField;
   }
   return Status::kBadField;
 }
@@ -535,6 +552,9 @@ inline Status write_payload(const Command& m, wire::Writer& w) {
       w.u8(m.segment);
       w.u8(m.axis);
       for (const float v : m.vector) w.f32(v);
+      break;
+    case CommandCode::kSetFacing:
+      w.f32(m.value);
       break;
     case CommandCode::kStart:
     case CommandCode::kStop:
@@ -568,6 +588,9 @@ inline Status read_payload(wire::Reader& r, Command& m) {
       m.segment = r.u8();
       m.axis = r.u8();
       for (float& v : m.vector) v = wire::bits_float(r.u32());
+      break;
+    case CommandCode::kSetFacing:
+      m.value = wire::bits_float(r.u32());
       break;
     case CommandCode::kStart:
     case CommandCode::kStop:
