@@ -1,5 +1,7 @@
 #include "suitkf/calibration/suit_calibration.hpp"
 
+#include "suitkf/calibration/wearer_facing.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -26,35 +28,17 @@ Eigen::Quaterniond sample_q(const io::SuitRecording& rec, int row, int sensor) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
 }
 
-// +1 when the joint's angle about `axis` (in the parent segment's frame, the mountings applied)
-// over the rows lies, by its median, on the side of the table's range midpoint (a knee flexes
-// one way), -1 when on the other; the sign of the SVD's axis is arbitrary. A symmetric range
-// falls back to the side of the table's axis.
-double flexion_sign(const io::SuitRecording& rec, const SegmentMounting& parent,
-                    const SegmentMounting& child, const Eigen::Vector3d& axis,
-                    const JointSpec& joint, int first, int end) {
-  const double mid = 0.5 * (joint.min_angle_rad[0] + joint.max_angle_rad[0]);
-  const Eigen::Vector3d table(joint.axes[0][0], joint.axes[0][1], joint.axes[0][2]);
-  if (std::abs(mid) < 1e-3) return axis.dot(table) < 0 ? -1.0 : 1.0;
+// The joint's parent-relative rotations over the rows with the pose's mountings applied.
+std::vector<Eigen::Quaterniond> joint_track(const io::SuitRecording& rec,
+                                            const SegmentMounting& parent,
+                                            const SegmentMounting& child, int first, int end) {
   constexpr int kMostRows = 4000;  // a median of that many is plenty
   const int step = std::max(1, (end - first) / kMostRows);
-  std::vector<double> angle;
-  for (int row = first; row < end; row += step) {
-    const Eigen::Quaterniond local =
-        (sample_q(rec, row, parent.sensor) * parent.q_sensor_segment).conjugate() *
-        (sample_q(rec, row, child.sensor) * child.q_sensor_segment);
-    const Eigen::AngleAxisd aa(local.w() < 0 ? Eigen::Quaterniond(-local.coeffs()) : local);
-    angle.push_back(aa.angle() * aa.axis().dot(axis));
-  }
-  if (angle.empty()) return 1.0;
-  std::nth_element(angle.begin(), angle.begin() + angle.size() / 2, angle.end());
-  return (angle[angle.size() / 2] < 0) == (mid < 0) ? 1.0 : -1.0;
-}
-
-// The signed angle (rad) about +Y from a's horizontal direction to b's.
-double heading_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector2d ah(a.z(), a.x()), bh(b.z(), b.x());  // about +Y: z turns into x
-  return std::atan2(ah.x() * bh.y() - ah.y() * bh.x(), ah.dot(bh));
+  std::vector<Eigen::Quaterniond> out;
+  for (int row = first; row < end; row += step)
+    out.push_back((sample_q(rec, row, parent.sensor) * parent.q_sensor_segment).conjugate() *
+                  (sample_q(rec, row, child.sensor) * child.q_sensor_segment));
+  return out;
 }
 
 }  // namespace
@@ -88,7 +72,7 @@ SuitCalibration calibrate_suit(const io::SuitRecording& recording,
   // Pass 1, without the heading: each fitted hinge's axis in its parent segment's frame, signed
   // by the flexion, and how far about the vertical it points from the table's axis in the pose.
   std::vector<double> sign_of;  // per hinge: the fit's axis pair times this flexes positive
-  double sin_sum = 0, cos_sum = 0;
+  std::vector<HingeInPose> in_pose;
   for (RecordedHinge& fit :
        calibrate_recording_hinges(recording, sensor_of_segment, first, end - first, request.axes)) {
     CalibratedHinge h;
@@ -101,19 +85,17 @@ SuitCalibration calibrate_suit(const io::SuitRecording& recording,
     if (h.used) {
       const JointSpec& joint = suit.joints[fit.segment_index];
       a = mp->q_sensor_segment.conjugate() * fit.fit.axis_in_parent_sensor;
-      sign = flexion_sign(recording, *mp, *mc, a, joint, first, end);
+      sign = flexion_sign(joint_track(recording, *mp, *mc, first, end), a, joint);
       a *= sign;
-      const Eigen::Vector3d table(joint.axes[0][0], joint.axes[0][1], joint.axes[0][2]);
-      const Eigen::Quaterniond ref_parent = quat(reference[fit.parent_index]);
-      const double d = heading_between(ref_parent * table, ref_parent * a);
-      sin_sum += std::sin(d);
-      cos_sum += std::cos(d);
-      ++out.heading_hinges;
+      in_pose.push_back(HingeInPose{
+          a, Eigen::Vector3d(joint.axes[0][0], joint.axes[0][1], joint.axes[0][2]),
+          quat(reference[fit.parent_index])});
     }
     sign_of.push_back(sign);
     out.hinges.push_back(h);
   }
-  const double heading = out.heading_hinges > 0 ? std::atan2(sin_sum, cos_sum) : 0.0;
+  out.heading_hinges = int(in_pose.size());
+  const double heading = wearer_facing_rad(in_pose);
   out.heading_deg = heading * kRadToDeg;
   const Eigen::Quaterniond facing(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitY()));
 

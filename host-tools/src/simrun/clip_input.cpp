@@ -1,5 +1,7 @@
 #include "suitkf/simrun/clip_input.hpp"
 
+#include "suitkf/calibration/wearer_facing.hpp"
+
 namespace suitkf::simrun {
 
 bool load_clip_input(const std::string& path, double board_rate_hz, int first_frame, ClipInput* out,
@@ -34,10 +36,16 @@ bool load_clip_input(const std::string& path, double board_rate_hz, int first_fr
 
 int prepend_calibration_pose(ClipInput* input, double hold_s, double turn_s) {
   if (input->truth_board.empty()) return 0;
-  const std::vector<Eigen::Quaterniond>& first = input->truth_board.front();
-  // At rest every clip joint is world-aligned, so each segment is at its frame change.
+  const std::vector<Eigen::Quaterniond> first = input->truth_board.front();
+  // At rest every clip joint is world-aligned, so each segment is at its frame change; the
+  // wearer stands facing where the clip begins (the pelvis's heading).
+  input->wearer_facing_rad =
+      calibration::heading_about_vertical(Eigen::Vector3d::UnitZ(), first[0] * Eigen::Vector3d::UnitZ());
+  const Eigen::Quaterniond facing(
+      Eigen::AngleAxisd(input->wearer_facing_rad, Eigen::Vector3d::UnitY()));
   std::vector<Eigen::Quaterniond> rest = input->map.q_joint_segment;
   rest.resize(first.size(), Eigen::Quaterniond::Identity());
+  for (Eigen::Quaterniond& q : rest) q = facing * q;
   const int hold = static_cast<int>(hold_s * input->board_rate_hz + 0.5);
   const int turn = static_cast<int>(turn_s * input->board_rate_hz + 0.5);
   OrientationSeq prefix(hold, rest);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "suitkf/bvh/bvh_pose.hpp"
+#include "suitkf/calibration/wearer_facing.hpp"
 #include "suitkf/estimator/topologies/suit23_joints.hpp"
 
 namespace suitkf::simrun {
@@ -90,6 +91,10 @@ FunctionalSession functional_session(const ClipInput& input, const log::KnownTop
   body.frame_count = hold + motion;
   body.frame_time_s = 1.0 / rate;
   body.values.assign(size_t(body.frame_count) * body.channel_count(), 0.0);
+  session.facing_true_rad = input.wearer_facing_rad;
+  const Eigen::Quaterniond facing(
+      Eigen::AngleAxisd(input.wearer_facing_rad, Eigen::Vector3d::UnitY()));
+  for (int f = 0; f < body.frame_count; ++f) bvh::set_local_rotation(body, f, 0, facing);
   for (int f = hold; f < body.frame_count; ++f) {
     const double t = (f - hold) / rate;
     for (size_t k = 0; k < session.joints.size(); ++k) {
@@ -104,13 +109,42 @@ FunctionalSession functional_session(const ClipInput& input, const log::KnownTop
 }
 
 void fit_functional_axes(const OrientationSeq& device_world, const log::KnownTopology& suit,
-                         FunctionalSession* session) {
+                         const float (*pose_reference)[4], FunctionalSession* session) {
   const int end = static_cast<int>(device_world.size());
+  auto reference = [pose_reference](int segment) {
+    const float* q = pose_reference[segment];
+    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  };
+  auto relative_track = [&](int segment, const Eigen::Quaterniond& turn_parent,
+                            const Eigen::Quaterniond& turn_child) {
+    const int parent = suit.segments[segment].parent;
+    std::vector<Eigen::Quaterniond> out;
+    for (int f = session->motion_begin; f < end; ++f)
+      out.push_back((device_world[f][parent] * turn_parent).conjugate() *
+                    (device_world[f][segment] * turn_child));
+    return out;
+  };
+  // The hinges in the device's frames: the wearer's facing.
+  std::vector<calibration::HingeInPose> hinges;
+  for (const FunctionalJoint& fj : session->joints) {
+    const JointSpec& table = topologies::kSuit23Joints[fj.segment];
+    if (table.dof != 1) continue;
+    const std::vector<Eigen::Quaterniond> relative =
+        relative_track(fj.segment, Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity());
+    const calibration::AxisFit fit = calibration::fit_joint_axes(relative, table);
+    if (fit.outcome != calibration::AxisFitOutcome::kFitted) continue;
+    Eigen::Vector3d axis = axis_of(fit.joint, 0);
+    axis *= calibration::flexion_sign(relative, axis, table);
+    hinges.push_back({axis, axis_of(table, 0), reference(suit.segments[fj.segment].parent)});
+  }
+  session->facing_hinges = static_cast<int>(hinges.size());
+  session->facing_fitted_rad = calibration::wearer_facing_rad(hinges);
+  // Every joint in the frames of the turned mountings.
   for (FunctionalJoint& fj : session->joints) {
     const int parent = suit.segments[fj.segment].parent;
-    std::vector<Eigen::Quaterniond> relative;
-    for (int f = session->motion_begin; f < end; ++f)
-      relative.push_back(device_world[f][parent].conjugate() * device_world[f][fj.segment]);
+    const std::vector<Eigen::Quaterniond> relative = relative_track(
+        fj.segment, calibration::facing_turn(reference(parent), session->facing_fitted_rad),
+        calibration::facing_turn(reference(fj.segment), session->facing_fitted_rad));
     fj.fitted = calibration::fit_joint_axes(relative, topologies::kSuit23Joints[fj.segment]);
     if (fj.fitted.outcome != calibration::AxisFitOutcome::kFitted) continue;
     // A hinge's axis has a sense (its range's); a plane's normal has none.

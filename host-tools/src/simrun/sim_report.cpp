@@ -147,7 +147,10 @@ std::string clip_json(const SimOptions& o, const SimResult& r) {
   j << "  \"foot_skate_m_s\": "
     << three(f.truth.foot_skate_m_s, f.raw.foot_skate_m_s, f.filtered.foot_skate_m_s) << ",\n";
   if (o.calibrate) {
-    j << "  \"calibration\": {\"log\": " << quoted(r.calibration_log) << ", \"joints\": [";
+    j << "  \"calibration\": {\"log\": " << quoted(r.calibration_log)
+      << ", \"facing_true_deg\": " << num(r.facing_true_deg)
+      << ", \"facing_fitted_deg\": " << num(r.facing_fitted_deg)
+      << ", \"facing_hinges\": " << r.facing_hinges << ", \"joints\": [";
     for (size_t i = 0; i < r.functional_joints.size(); ++i) {
       const FunctionalJoint& fj = r.functional_joints[i];
       j << (i ? ",\n      " : "\n      ")
@@ -206,6 +209,10 @@ std::string calibration_table(const SimOptions& o, const SimResult& r) {
   std::ostringstream t;
   char line[200];
   t << "\nfunctional calibration (" << r.calibration_log << "): axes sent as SetJointAxis\n";
+  std::snprintf(line, sizeof line,
+                "wearer's facing in the pose: %.2f deg, found %.2f deg from %d hinges (SetFacing)\n",
+                r.facing_true_deg, r.facing_fitted_deg, r.facing_hinges);
+  t << line;
   std::snprintf(line, sizeof line, "%-16s %4s %-9s %16s %10s\n", "joint", "dof", "fit",
                 "axis error (deg)", "+- (deg)");
   t << line;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "suitkf/boards/suit_definition.hpp"
 #include "suitkf/firmware/end_of_input.hpp"
 #include "suitkf/simrun/device_motion.hpp"
 #include "suitkf/simrun/recording_input.hpp"
@@ -12,6 +13,7 @@ namespace suitkf::simrun {
 namespace {
 
 constexpr uint32_t kFirstSampleTimeUs = 1000000;  // the sensors' clock at frame 0
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 std::string describe_run(const SimOptions& o) {
   return "suitkf sim: " + o.input + " on " + o.board + " (" + o.protocol + " over " + o.transport +
@@ -30,6 +32,14 @@ protocol::Command calibrate_in_t_pose() {
   protocol::Command c;
   c.code = protocol::CommandCode::kCalibrateMounting;
   c.pose = protocol::CalibrationPose::kTPose;
+  return c;
+}
+
+// The wearer's facing found by the functional calibration, for the pose the device now holds.
+protocol::Command set_facing(double facing_deg) {
+  protocol::Command c;
+  c.code = protocol::CommandCode::kSetFacing;
+  c.value = static_cast<float>(facing_deg * kDegToRad);
   return c;
 }
 
@@ -133,8 +143,11 @@ bool run_functional_calibration(const SimOptions& o, const BoardInfo& board,
   }
   const int frames = static_cast<int>(run.readings.frames.size());
   fit_functional_axes(device_motion(run.logged.stream, frames, *o.model.suit).world, *o.model.suit,
-                      &session);
+                      boards::kSuitTPose, &session);
   out->functional_joints = session.joints;
+  out->facing_true_deg = session.facing_true_rad / kDegToRad;
+  out->facing_fitted_deg = session.facing_fitted_rad / kDegToRad;
+  out->facing_hinges = session.facing_hinges;
   out->calibration_log = log_path;
   return true;
 }
@@ -202,7 +215,10 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
   }
   const size_t start = commands.size();
   commands.push_back(protocol::Command{});  // kStart
-  if (o.calibrate) commands.push_back(calibrate_in_t_pose());
+  if (o.calibrate) {
+    commands.push_back(calibrate_in_t_pose());
+    commands.push_back(set_facing(out->facing_fitted_deg));  // arrives during the hold
+  }
   const std::vector<bool> silent = silent_sensors(in);
   Session run;
   if (!run_session(o, *board, protocol, in.truth_board, silent, commands, o.log_path,

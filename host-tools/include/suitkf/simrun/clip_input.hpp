@@ -27,6 +27,9 @@ struct ClipInput {
   // suit segments have data (the others' sensors are silent).
   bool recording = false;
   std::vector<bool> recorded;
+  // The wearer's facing in the calibration pose (rad about +Y from the model's forward): the
+  // clip's own heading at its first frame, where the wearer stands; never told to the device.
+  double wearer_facing_rad = 0;
 };
 
 // False with *error ("FILE:LINE: ..." for a malformed file) when the clip cannot be used.
@@ -36,7 +39,8 @@ bool load_clip_input(const std::string& path, double board_rate_hz, int first_fr
                      std::string* error, bool align_hinges = true);
 
 // The calibration the wearer does before the motion (suitkf sim --calibrate): `hold_s` standing
-// in the clip skeleton's rest pose (the CMU T-pose: every joint at rest), then `turn_s` moving
+// in the clip skeleton's rest pose (the CMU T-pose: every joint at rest) facing where the clip
+// starts (its first frame's pelvis heading, kept in wearer_facing_rad), then `turn_s` moving
 // smoothly (per segment, slerp with a smoothstep) into the clip's first pose. Prepends those
 // frames to truth_board and returns how many.
 int prepend_calibration_pose(ClipInput* input, double hold_s, double turn_s);

@@ -27,17 +27,25 @@ struct FunctionalSession {
   OrientationSeq truth_board;  // the pose hold, then the functional motion
   int motion_begin = 0;        // first board frame of the functional motion
   std::vector<FunctionalJoint> joints;
+  double facing_true_rad = 0;    // where the wearer faced in the pose (the simulator's)
+  double facing_fitted_rad = 0;  // found from the fitted hinges (sent to the device)
+  int facing_hinges = 0;         // how many hinges it came from
 };
 
 // The wearer's session for `input` (a clip loaded without hinge alignment): `hold_s` in the rest
-// pose, then kFunctionalMotionS of every joint at once, each at its own rate. Joints whose true
-// axes the clip itself does not determine are left still (and the device keeps its table).
+// pose facing input.wearer_facing_rad, then kFunctionalMotionS of every joint at once, each at
+// its own rate. Joints whose true axes the clip itself does not determine are left still (and
+// the device keeps its table).
 FunctionalSession functional_session(const ClipInput& input, const log::KnownTopology& suit,
                                      double hold_s);
 
 // Fits every joint of the session from the device's stream (board frames x suit segments,
-// q_world_segment) over the functional motion, and its error against the truth.
+// q_world_segment, its mountings solved from the pose `pose_reference` as if the wearer faced
+// forward) over the functional motion: first the hinges, whose axes give the wearer's facing
+// (calibration/wearer_facing.hpp), then every joint again in the segment frames of mountings
+// turned to that facing, as the device's are once it has kSetFacing; and each one's error
+// against the truth.
 void fit_functional_axes(const OrientationSeq& device_world, const log::KnownTopology& suit,
-                         FunctionalSession* session);
+                         const float (*pose_reference)[4], FunctionalSession* session);
 
 }  // namespace suitkf::simrun

@@ -70,6 +70,9 @@ struct SimResult {
   // --calibrate: the functional calibration's joints (true and fitted axes), sent to the device
   // as SetJointAxis before the clip's session, and that session's log.
   std::vector<FunctionalJoint> functional_joints;
+  // The wearer's facing in the pose: the simulator's, and the one found and sent (SetFacing).
+  double facing_true_deg = 0, facing_fitted_deg = 0;
+  int facing_hinges = 0;
   std::string calibration_log;
   int commands_failed = 0;  // other commands not acked kOk
   bool bad_input = false;   // the failure was an option or the input file, not the run
