@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <string>
 
+#include "suitkf/bvh/bvh.hpp"
+#include "suitkf/bvh/bvh_pose.hpp"
 #include "suitkf/simrun/simulation.hpp"
 
 namespace suitkf::simrun {
@@ -84,6 +88,41 @@ TEST(SimHost, CalibrationSolvesTheMountingsAndFindsTheClipsOwnJointAxes) {
   EXPECT_EQ(r.frames_received, r.board_frames);
   EXPECT_GT(r.figures.raw_rms_deg, 15.0) << "the mountings are far off";
   EXPECT_LT(r.figures.filtered_rms_deg, mounted_right.figures.raw_rms_deg);
+}
+
+// The same walk with the wearer turned 150 deg about the vertical (the clip's root turned): a
+// pose senses gravity only, so the facing must come from the functional motion's hinges
+// (SetFacing) or every joint's axes would be turned by it.
+TEST(SimHost, CalibrationFindsAWearerFacingFarFromTheModelsForward) {
+  bvh::ParseResult walk = bvh::read_file(kClip);
+  ASSERT_TRUE(walk.ok());
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(150 * 3.14159265358979 / 180, Eigen::Vector3d::UnitY()));
+  for (int f = 0; f < walk.clip.frame_count; ++f) {
+    bvh::set_local_rotation(walk.clip, f, 0, turn * bvh::local_rotation(walk.clip, f, 0));
+    bvh::set_root_position(walk.clip, f, turn * bvh::root_position(walk.clip, f));
+  }
+  SimOptions o = host_options(3, "sim_host_facing");
+  o.input = ::testing::TempDir() + "sim_host_turned_walk.bvh";
+  std::string error;
+  ASSERT_TRUE(bvh::write_file(walk.clip, o.input, &error)) << error;
+  o.constraint_weight = -1;  // the boards' defaults
+  SimResult mounted_right;
+  ASSERT_TRUE(run_simulation(o, &mounted_right, &error)) << error;
+  ASSERT_TRUE(set_suit_sensor_param("mounting-deg", "20", &o.model, &error)) << error;
+  o.calibrate = true;
+  SimResult r;
+  ASSERT_TRUE(run_simulation(o, &r, &error)) << error;
+  EXPECT_TRUE(r.calibrated);
+  EXPECT_EQ(r.commands_failed, 0) << "SetFacing and every SetJointAxis acked";
+  EXPECT_GT(std::abs(r.facing_true_deg), 120.0);
+  EXPECT_NEAR(r.facing_fitted_deg, r.facing_true_deg, 1.0);
+  EXPECT_EQ(r.facing_hinges, 4);
+  for (const FunctionalJoint& j : r.functional_joints) {
+    ASSERT_EQ(j.fitted.outcome, calibration::AxisFitOutcome::kFitted) << j.segment;
+    EXPECT_LT(j.axis_error_deg, 3.0) << j.segment;
+  }
+  EXPECT_LT(r.figures.filtered_rms_deg, mounted_right.figures.raw_rms_deg);
+  std::remove(o.input.c_str());
 }
 
 TEST(SimHost, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
