@@ -29,7 +29,7 @@ const api = {
 window.suitkfView = api;
 
 const state = {
-  tracks: [], playing: true, speed: 1, time: 0, mainIndex: 0, live: null,
+  tracks: [], playing: true, speed: 1, time: 0, clock: 0, mainIndex: 0, live: null,
   lastStamp: null,
 };
 
@@ -313,6 +313,7 @@ function snapshot() {
   const f = m && m.rig && m.rig.frame;
   return {
     mode: api.mode, playing: state.playing, speed: state.speed, time: state.time,
+    clock: state.clock,
     frame: m && m.rig ? m.rig.index : -1, sequence: f ? f.seq : null,
     loaded: m ? m.frames.length : 0, total: m ? m.total : 0, framesDrawn: api.framesDrawn,
     tracks: state.tracks.length, hostToPageMs: state.live ? state.live.hostToPageMs : null,
@@ -380,6 +381,7 @@ function follow() {
 function animate(stamp) {
   const dt = state.lastStamp === null ? 0 : Math.min(0.1, (stamp - state.lastStamp) / 1000);
   state.lastStamp = stamp;
+  state.clock += dt;  // the playback clock: wall time, each frame's step capped at 0.1 s
   update(dt);
   follow();
   controls.update();

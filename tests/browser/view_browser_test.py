@@ -220,28 +220,40 @@ def test_log(opts, expected, browser):
         check(still["frame"] == len(seqs) - 1 and not still["playing"],
               f"paused but moved: {still}")
 
-        # Speed: twice the speed covers about twice the clip time. Measured against the page's
-        # own clock (performance.now(), read in the same call as the clip time), so that a slow,
-        # loaded machine changes neither figure; a window that wrapped round the clip's end is
+        # Speed: the clip time advances `speed` seconds per second of the page's playback clock
+        # (wall time with each frame's step capped at 0.1 s, so that a stalled page does not
+        # jump), read in one call with the clip time: a loaded machine changes neither. The
+        # clock follows the wall (performance.now()) wherever the page drew at 10 frames per
+        # second or more, the cap's rate; a window that wrapped round the clip's end is
         # measured again.
-        rates = {}
-        sample = "const v = window.suitkfView; return [v.state().time, performance.now() / 1000];"
+        rates, walls = {}, {}
+        sample = ("const v = window.suitkfView, s = v.state();"
+                  "return [s.time, s.clock, s.framesDrawn, performance.now() / 1000];")
         for speed in (1, 2):
             for _ in range(5):
                 browser.run("const v = window.suitkfView; v.seek(0); v.setSpeed(arguments[0]); v.play()",
                             speed)
-                t0, p0 = browser.run(sample)
+                t0, c0, f0, p0 = browser.run(sample)
                 time.sleep(0.4)
-                t1, p1 = browser.run(sample)
-                if t1 >= t0 and p1 > p0:
-                    rates[speed] = (t1 - t0) / (p1 - p0)
+                t1, c1, f1, p1 = browser.run(sample)
+                if t1 >= t0 and c1 > c0 and p1 > p0:
+                    rates[speed] = (t1 - t0) / (c1 - c0)
+                    walls[speed] = ((c1 - c0) / (p1 - p0), (p1 - p0) / max(1, f1 - f0))
                     break
             check(speed in rates, f"could not measure {speed}x: the clip kept wrapping")
         browser.run("window.suitkfView.pause(); window.suitkfView.setSpeed(1)")
         rates.setdefault(1, 1.0)
         rates.setdefault(2, 2.0)
-        check(0.6 < rates[1] < 1.3, f"1x plays at {rates[1]:.2f} s per s")
-        check(1.5 < rates[2] / rates[1] < 2.5, f"2x is {rates[2] / rates[1]:.2f} times 1x")
+        check(abs(rates[1] - 1) < 0.05, f"1x plays {rates[1]:.3f} s of clip per s of its clock")
+        check(abs(rates[2] / rates[1] - 2) < 0.1, f"2x is {rates[2] / rates[1]:.3f} times 1x")
+        for speed, (clock_per_wall, frame_interval_s) in walls.items():
+            if frame_interval_s < 0.09:
+                check(0.7 < clock_per_wall < 1.3,
+                      f"at {speed}x the clock ran {clock_per_wall:.2f} s per s at "
+                      f"{1 / frame_interval_s:.0f} frames per second")
+            else:
+                print(f"note: at {speed}x the page drew {1 / frame_interval_s:.1f} frames per "
+                      "second (a loaded machine): its clock is capped, not compared with the wall")
 
         # The injected out-of-range joint is red, the others are not.
         twist = expected["twist"]

@@ -275,6 +275,17 @@ TEST(CalibrateCli, CalibratesTheRecordingFromItsStillStartAndEditReplaysIt) {
       << missing.output;
   const std::string clip_path = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
   EXPECT_EQ(run_cli("edit " + clip_path + " --map " + map + " -o " + out).exit_code, 2);
+  // --find-pose offers the still start the take above used (rows 100:200 inside one run).
+  const CliRun find = run_cli("calibrate " + rec + " --map " + map + " --find-pose");
+  ASSERT_EQ(find.exit_code, 0) << find.output;
+  bool covers = false;
+  for (size_t at = find.output.find("--pose-frames "); at != std::string::npos;
+       at = find.output.find("--pose-frames ", at + 1)) {
+    int first = -1, end = -1;
+    if (std::sscanf(find.output.c_str() + at, "--pose-frames %d:%d", &first, &end) == 2)
+      covers = covers || (first <= 100 && end >= 200);
+  }
+  EXPECT_TRUE(covers) << find.output;
   EXPECT_EQ(run_cli("calibrate " + rec + " -o " + cal).exit_code, 2);  // -o needs the pose
   EXPECT_EQ(run_cli("calibrate " + rec + " --pose-frames 100:20000").exit_code, 2);
 }

@@ -96,7 +96,8 @@ TEST(SimHost, CalibrationSolvesTheMountingsAndFindsTheClipsOwnJointAxes) {
 TEST(SimHost, CalibrationFindsAWearerFacingFarFromTheModelsForward) {
   bvh::ParseResult walk = bvh::read_file(kClip);
   ASSERT_TRUE(walk.ok());
-  const Eigen::Quaterniond turn(Eigen::AngleAxisd(150 * 3.14159265358979 / 180, Eigen::Vector3d::UnitY()));
+  const Eigen::Quaterniond turn(
+      Eigen::AngleAxisd(150 * 3.14159265358979 / 180, Eigen::Vector3d::UnitY()));
   for (int f = 0; f < walk.clip.frame_count; ++f) {
     bvh::set_local_rotation(walk.clip, f, 0, turn * bvh::local_rotation(walk.clip, f, 0));
     bvh::set_root_position(walk.clip, f, turn * bvh::root_position(walk.clip, f));

@@ -1,5 +1,6 @@
 #include "suitkf/calibration/pose_calibration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -46,6 +47,39 @@ Eigen::Quaterniond chordal_mean(const std::vector<Eigen::Quaterniond>& q, double
   }
   if (spread_deg != nullptr) *spread_deg = q.empty() ? 0 : std::sqrt(sq / q.size()) * kRadToDeg;
   return mean;
+}
+
+std::vector<StillRun> find_still_runs(const io::SuitRecording& recording,
+                                      const std::vector<int>& sensor_of_segment, int window_rows,
+                                      const PoseSettings& settings) {
+  std::vector<StillRun> runs;
+  if (window_rows < settings.min_rows) window_rows = settings.min_rows;
+  const int step = std::max(1, window_rows / 4);
+  std::vector<Eigen::Quaterniond> q;
+  for (int first = 0; first + window_rows <= recording.row_count(); first += step) {
+    double largest = 0;
+    bool still = true;
+    for (const int sensor : sensor_of_segment) {
+      if (sensor < 0) continue;
+      q.clear();
+      for (int r = first; r < first + window_rows; ++r) q.push_back(sample_q(recording, r, sensor));
+      double spread = 0;
+      chordal_mean(q, &spread);
+      largest = std::max(largest, spread);
+      if (spread > settings.max_spread_deg) {
+        still = false;
+        break;
+      }
+    }
+    if (!still) continue;
+    if (!runs.empty() && first <= runs.back().end_row) {
+      runs.back().end_row = first + window_rows;
+      runs.back().largest_spread_deg = std::max(runs.back().largest_spread_deg, largest);
+    } else {
+      runs.push_back(StillRun{first, first + window_rows, largest});
+    }
+  }
+  return runs;
 }
 
 PoseCalibration calibrate_pose(const io::SuitRecording& recording,

@@ -1,7 +1,5 @@
 #include "suitkf/calibration/suit_calibration.hpp"
 
-#include "suitkf/calibration/wearer_facing.hpp"
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <iterator>
 
 #include "suitkf/boards/suit_definition.hpp"
+#include "suitkf/calibration/wearer_facing.hpp"
 
 namespace suitkf::calibration {
 namespace {
@@ -87,9 +86,9 @@ SuitCalibration calibrate_suit(const io::SuitRecording& recording,
       a = mp->q_sensor_segment.conjugate() * fit.fit.axis_in_parent_sensor;
       sign = flexion_sign(joint_track(recording, *mp, *mc, first, end), a, joint);
       a *= sign;
-      in_pose.push_back(HingeInPose{
-          a, Eigen::Vector3d(joint.axes[0][0], joint.axes[0][1], joint.axes[0][2]),
-          quat(reference[fit.parent_index])});
+      in_pose.push_back(
+          HingeInPose{a, Eigen::Vector3d(joint.axes[0][0], joint.axes[0][1], joint.axes[0][2]),
+                      quat(reference[fit.parent_index])});
     }
     sign_of.push_back(sign);
     out.hinges.push_back(h);

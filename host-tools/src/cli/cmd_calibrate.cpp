@@ -26,6 +26,7 @@ namespace {
 constexpr const char* kCalibrateUsage =
     "usage: suitkf calibrate REC.csv [--map MAP] [--pose-frames A:B [--pose n|t]]\n"
     "                        [--functional-frames C:D] [--min-excitation DEG] [-o CAL]\n"
+    "       suitkf calibrate REC.csv [--map MAP] --find-pose\n"
     "  REC is a suit recording (docs/recording_format.md: time, then per sensor qw..qz and\n"
     "  optionally its gyro and accelerometer)\n"
     "  --map MAP                which segment each sensor sits on, and the recording's up axis\n"
@@ -40,10 +41,15 @@ constexpr const char* kCalibrateUsage =
     "                           determines its axis (default 5)\n"
     "  -o CAL                   write the calibration (the record a suit stores; needs\n"
     "                           --pose-frames) for suitkf edit --calibration\n"
+    "  --find-pose              list the runs of rows in which every sensor held still (each\n"
+    "                           1 s window within 1 deg RMS of its mean), the candidates for\n"
+    "                           --pose-frames in a recording that marks no pose\n"
     "Without --pose-frames: each hinge's axis in the parent's and the child's sensor frame and\n"
     "the hinge constraint error with the table's axis and with the fitted axes. With it: the\n"
     "mountings, the hinges in the segments' frames, and the DOF violation of the raw sensors\n"
     "without and with the calibration.\n";
+
+constexpr double kFindPoseSpreadDeg = 1.0;
 
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "suitkf calibrate: %s\n", message.c_str());
@@ -126,6 +132,7 @@ int run_calibrate(int argc, char** argv) {
       !args.take_value("--pose-frames", &pose_frames, &error) ||
       !args.take_value("--pose", &pose, &error) || !args.take_value("-o", &out_path, &error))
     return usage_error(error);
+  const bool find_pose = args.take_flag("--find-pose");
   std::vector<std::string> positional;
   if (!args.positionals(&positional, &error)) return usage_error(error);
   if (positional.size() != 1) {
@@ -155,6 +162,26 @@ int run_calibrate(int argc, char** argv) {
   if (!load_recording_input("calibrate", positional[0], map_path, &input)) return 2;
   const io::SuitRecording& recording = input.recording;
   const edit::RecordingOnSuit& on_suit = input.on_suit;
+  if (find_pose) {
+    const double rate =
+        recording.row_count() > 1 && recording.time_s.back() > recording.time_s[0]
+            ? (recording.row_count() - 1) / (recording.time_s.back() - recording.time_s[0])
+            : 100.0;
+    // Stricter than a take's limit: a wearer standing still keeps every sensor within 1 deg
+    // (the shipped recording's still start: 0.04 to 0.58), slow motion does not.
+    calibration::PoseSettings still;
+    still.max_spread_deg = kFindPoseSpreadDeg;
+    const auto runs =
+        calibration::find_still_runs(recording, on_suit.sensor_of_segment, int(rate + 0.5), still);
+    std::printf(
+        "%s: %zu runs of rows in which every sensor held still (1 s windows, each "
+        "within %.1f deg RMS of its mean)\n",
+        positional[0].c_str(), runs.size(), still.max_spread_deg);
+    for (const auto& r : runs)
+      std::printf("  --pose-frames %d:%d  (%.2f s, largest spread %.2f deg)\n", r.first_row,
+                  r.end_row, (r.end_row - r.first_row) / rate, r.largest_spread_deg);
+    return runs.empty() ? 1 : 0;
+  }
   for (const auto& [flag, last] :
        {std::pair<const char*, int>{"--functional-frames", frames ? end : 0},
         {"--pose-frames", pose_frames ? request.pose_end : 0}})

@@ -39,8 +39,8 @@ int prepend_calibration_pose(ClipInput* input, double hold_s, double turn_s) {
   const std::vector<Eigen::Quaterniond> first = input->truth_board.front();
   // At rest every clip joint is world-aligned, so each segment is at its frame change; the
   // wearer stands facing where the clip begins (the pelvis's heading).
-  input->wearer_facing_rad =
-      calibration::heading_about_vertical(Eigen::Vector3d::UnitZ(), first[0] * Eigen::Vector3d::UnitZ());
+  input->wearer_facing_rad = calibration::heading_about_vertical(
+      Eigen::Vector3d::UnitZ(), first[0] * Eigen::Vector3d::UnitZ());
   const Eigen::Quaterniond facing(
       Eigen::AngleAxisd(input->wearer_facing_rad, Eigen::Vector3d::UnitY()));
   std::vector<Eigen::Quaterniond> rest = input->map.q_joint_segment;

@@ -95,6 +95,16 @@ bool run_device_bench(const DeviceBenchOptions& o, std::vector<DeviceRow>* rows,
           row.frames_missed += missed(calibrated);
         }
         rows->push_back(row);
+        if (progress != nullptr) {  // the row's figures as they come: a long run loses none
+          char done[200], cal[40] = "";
+          if (row.calibrated)
+            std::snprintf(cal, sizeof cal, ", calibrated %.2f", row.calibrated_deg);
+          std::snprintf(done, sizeof done,
+                        "    raw %.2f, weight 0 %.2f, defaults %.2f (worst %s %.2f x raw)%s",
+                        row.raw_deg, row.weight0_deg, row.defaults_deg, row.worst_joint.c_str(),
+                        row.worst_ratio, cal);
+          progress(done);
+        }
       }
     }
   }

@@ -209,9 +209,10 @@ std::string calibration_table(const SimOptions& o, const SimResult& r) {
   std::ostringstream t;
   char line[200];
   t << "\nfunctional calibration (" << r.calibration_log << "): axes sent as SetJointAxis\n";
-  std::snprintf(line, sizeof line,
-                "wearer's facing in the pose: %.2f deg, found %.2f deg from %d hinges (SetFacing)\n",
-                r.facing_true_deg, r.facing_fitted_deg, r.facing_hinges);
+  std::snprintf(
+      line, sizeof line,
+      "wearer's facing in the pose: %.2f deg, found %.2f deg from %d hinges (SetFacing)\n",
+      r.facing_true_deg, r.facing_fitted_deg, r.facing_hinges);
   t << line;
   std::snprintf(line, sizeof line, "%-16s %4s %-9s %16s %10s\n", "joint", "dof", "fit",
                 "axis error (deg)", "+- (deg)");

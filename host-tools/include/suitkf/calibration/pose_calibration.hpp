@@ -47,6 +47,17 @@ PoseCalibration calibrate_pose(const io::SuitRecording& recording,
                                const Eigen::Quaterniond& q_model_recording, int first_row,
                                int end_row, const PoseSettings& settings = {});
 
+// Where a recording that marks no pose has one to offer: the runs of rows in which every
+// sensor of the map stayed within settings.max_spread_deg of its mean over each window of
+// `window_rows` rows (stepped by a quarter window), merged; the largest spread of each run.
+struct StillRun {
+  int first_row = 0, end_row = 0;
+  double largest_spread_deg = 0;
+};
+std::vector<StillRun> find_still_runs(const io::SuitRecording& recording,
+                                      const std::vector<int>& sensor_of_segment, int window_rows,
+                                      const PoseSettings& settings = {});
+
 // The chordal mean of unit quaternions (signs aligned with the first), and the RMS angle (deg)
 // of the samples from it.
 Eigen::Quaterniond chordal_mean(const std::vector<Eigen::Quaterniond>& q, double* spread_deg);
