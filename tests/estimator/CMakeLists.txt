@@ -9,6 +9,8 @@ suitkf_add_test(output_constraints_test SOURCES output_constraints_test.cpp LIBS
                 LABELS unit)
 suitkf_add_test(estimator_foot_contact_test SOURCES foot_contact_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(fixed_point_test SOURCES fixed_point_test.cpp LIBS suitkf::estimator LABELS unit)
+suitkf_add_test(gyro_reacquisition_test SOURCES gyro_reacquisition_test.cpp LIBS suitkf::estimator
+                LABELS unit)
 suitkf_add_test(innovation_adaptation_test SOURCES innovation_adaptation_test.cpp
                 LIBS suitkf::estimator LABELS unit)
 # The filter's paths of a core without SIMD (Cortex-M), on the host: Eigen not vectorising.

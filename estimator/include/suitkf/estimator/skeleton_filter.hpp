@@ -288,6 +288,7 @@ class SkeletonFilter {
       reports_[i] = SegmentReport{};
       adaptation_[i] = ConstraintAdaptation<S>{};
       failing_run_[i] = 0;
+      suspect_run_[i] = 0;
       innovation_mean_[i].setZero();
       innovation_factor_[i] = S(1);
       last_failing_[i] = quat_identity<S>();
@@ -663,7 +664,7 @@ class SkeletonFilter {
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
       if (discontinuity_) failing_run_[i] = 0;
       const Gate gate = report.initialized && !discontinuity_
-                            ? gate_check(i, f, z, q_world_segment, r, report)
+                            ? gate_check(i, f, z, q_world_segment, r, report, has_rate)
                             : kPass;
       // In a whole-body jump, from its first failing segment on, every sampled segment starts
       // afresh, those whose gate would pass too: a gyro sample cannot be trusted across a jump no
@@ -810,17 +811,33 @@ class SkeletonFilter {
   // frames without any sample (an outage).
   // The failing samples are compared as global orientations (`sample_world`): a real motion's
   // follow each other whatever the parent's estimate does meanwhile.
+  // With a gyro the model follows every real motion, so a run of samples that pass the gate but
+  // lie beyond kInnovationClipSigmas of a white innovation (E|y|^2 = tr(S) /
+  // kNoiseUncertaintyFactor, as adapt_to_innovation has it), reacquire_frames_ + 1 frames in a row,
+  // is a state gone wrong (a jump the gyro did not carry), which the gyro's small covariance would
+  // take seconds to correct: the segment starts afresh as after a failing run. White noise crosses
+  // that line with a chance of 3e-7 per sample (chi-square with 4 degrees of freedom beyond 36).
   Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& z, const Quat<S>& sample_world, S r,
-                  const SegmentReport& report) {
+                  const SegmentReport& report, bool has_rate) {
     if (!gate_on_) return kPass;
     const Quat<S> q = f.quaternion();
     const Quat<S> y = nearest_sign(z, q) - q;
     static constexpr S kFour = S(4);
+    static constexpr S kSuspectShare =
+        S(kInnovationClipSigmas * kInnovationClipSigmas / kNoiseUncertaintyFactor);
     const S trace = f.quaternion_variance() * kFour + kFour * r;
-    if (!(y.squaredNorm() > gate_quarter_ * trace)) {
+    const S y2 = y.squaredNorm();
+    if (!(y2 > gate_quarter_ * trace)) {
       failing_run_[i] = 0;
-      return kPass;
+      if (!has_rate || !(y2 > kSuspectShare * trace)) {
+        suspect_run_[i] = 0;
+        return kPass;
+      }
+      if (++suspect_run_[i] <= reacquire_frames_) return kPass;
+      suspect_run_[i] = 0;
+      return kReacquire;
     }
+    suspect_run_[i] = 0;
     if (!jump_checked_ && frame_in_ != nullptr) {
       jump_checked_ = true;
       discontinuity_ = whole_body_jump(i);
@@ -901,6 +918,7 @@ class SkeletonFilter {
   bool jump_checked_ = false;                   // whole_body_jump asked this frame
   bool discontinuity_ = false;    // this frame is a whole-body jump: the rest start afresh
   uint16_t failing_run_[N] = {};  // failing samples in a row, each following the one before
+  uint16_t suspect_run_[N] = {};  // gyro segments: passing samples in a row far beyond white
   Quat<S> last_failing_[N];
   static constexpr float kSpeedCap = 10.0f;  // |Omega| / speed, at most
   // The rate's process noise is at most this many times process_noise_rate (Q7.24's range).
