@@ -279,10 +279,15 @@ TEST(SkeletonFilter, AStrapdownGyroIsTheStepsRateAndItsRotationsCompose) {
   EXPECT_LT(mean, 0.3);
   EXPECT_NEAR(fast_swing_joint_error_deg<float>(true), mean, 0.05);
   // Fixed point follows, less closely: with the gyro the quaternion's covariance settles within
-  // a few Q7.24 steps (the precision limit of docs/results.md and issue 18).
+  // a few Q7.24 steps (the precision limit of docs/results.md and issue 18): 1.36 deg. The bound
+  // was a tenth of the instant-rate filter's error, 19.5 deg until a gyro segment far beyond its
+  // white innovations for five frames started afresh (gate_check), 8.5 deg since; it stays 2 deg.
   const double fixed = fast_swing_joint_error_deg<Fixed32>(true);
-  std::printf("fixed point, as the step's mean: %.3f deg\n", fixed);
-  EXPECT_LT(fixed, 0.1 * instant);
+  const double fixed_instant = fast_swing_joint_error_deg<Fixed32>(false);
+  std::printf("fixed point: as the step's mean %.3f deg, as the instant's rate %.3f deg\n", fixed,
+              fixed_instant);
+  EXPECT_LT(fixed, 2.0);
+  EXPECT_LT(fixed, 0.2 * fixed_instant);
 }
 
 FilterSettings gated_settings() {
