@@ -79,6 +79,9 @@ SuitCalibration calibrate_suit(const io::SuitRecording& recording,
     const SegmentMounting* mp = mounting[size_t(fit.parent_index)];
     const SegmentMounting* mc = mounting[size_t(fit.segment_index)];
     h.used = mp != nullptr && mc != nullptr && fit.fit.outcome == AxisFitOutcome::kFitted;
+    const JointSpec& table_joint = suit.joints[fit.segment_index];
+    h.axis_in_parent_segment = h.axis_in_child_segment =  // what it keeps unless fitted
+        Eigen::Vector3d(table_joint.axes[0][0], table_joint.axes[0][1], table_joint.axes[0][2]);
     Eigen::Vector3d a = Eigen::Vector3d::Zero();
     double sign = 1.0;
     if (h.used) {

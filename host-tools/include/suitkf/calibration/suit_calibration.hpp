@@ -28,7 +28,8 @@ struct CalibratedHinge {
   RecordedHinge fit;  // in the two sensors' frames
   // The axis in the parent's and the child's segment frame (the mountings applied, heading
   // included), signed so that the joint's flexion is positive about it as the table's range
-  // has it; equal for a right pose and a right fit, so their angle checks both.
+  // has it; equal for a right pose and a right fit, so their angle checks both. The table's
+  // axis where the hinge is not used.
   Eigen::Vector3d axis_in_parent_segment = Eigen::Vector3d::UnitX();
   Eigen::Vector3d axis_in_child_segment = Eigen::Vector3d::UnitX();
   double frames_disagree_deg = 0;
