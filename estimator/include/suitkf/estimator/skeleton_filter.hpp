@@ -662,12 +662,9 @@ class SkeletonFilter {
         r += parent_uncertainty;
       }
       const Quat<S> z = is_root ? q_world_segment : multiply(conjugate(reference), q_world_segment);
-      // The innovation against the predicted state, once for the gate and the adaptation.
-      const Quat<S> y =
-          report.initialized && (gate_on_ || adapt) ? innovation(f, z) : Quat<S>(Quat<S>::Zero());
       if (discontinuity_) failing_run_[i] = 0;
       const Gate gate = report.initialized && !discontinuity_
-                            ? gate_check(i, f, y, q_world_segment, r, report, has_rate)
+                            ? gate_check(i, f, z, q_world_segment, r, report, has_rate)
                             : kPass;
       // In a whole-body jump, from its first failing segment on, every sampled segment starts
       // afresh, those whose gate would pass too: a gyro sample cannot be trusted across a jump no
@@ -682,7 +679,7 @@ class SkeletonFilter {
           sampled->gain = !fresh_start && denominator > S(0) ? prior_variance / denominator : S(1);
         }
       }
-      if (adapt && gate == kPass && report.initialized) adapt_to_innovation(i, f, y, r);
+      if (adapt && gate == kPass && report.initialized) adapt_to_innovation(i, f, z, r);
       if (fresh_start) {
         f.reset(z, r, initial_rate_variance_);
         innovation_mean_[i].setZero();
@@ -778,13 +775,15 @@ class SkeletonFilter {
   // model follows (a factor read off the ratio alone would fall back as soon as the filter
   // opened, and follow only half way). Capped at the process noise's cap, compared before each
   // product so that Q7.24 cannot overflow.
-  void adapt_to_innovation(int i, const SegmentFilter& f, Quat<S> y, S r) {
+  void adapt_to_innovation(int i, const SegmentFilter& f, const Quat<S>& z, S r) {
     static constexpr S kOne = S(1), kFour = S(4), kCap = S(kMaxProcessNoiseFactor);
     static constexpr S kSensorShare = S(1.0f / kNoiseUncertaintyFactor);
     static constexpr S kClip2 = S(kInnovationClipSigmas * kInnovationClipSigmas);
+    const Quat<S> q = f.quaternion();
     // E|y|^2 of a white innovation, tr(S) / kNoiseUncertaintyFactor: the covariance with the
     // sensors' own variance (P scales with r).
     const S expected = (f.quaternion_variance() + r) * kSensorShare * kFour;
+    Quat<S> y = nearest_sign(z, q) - q;
     // Huber's clip (P. J. Huber, "Robust estimation of a location parameter", Ann. Math. Statist.
     // 35(1), 1964): a sample beyond kInnovationClipSigmas enters the mean at that length, so that
     // a spike inside the outlier gate moves it as one large white sample would, where a lag is a
@@ -806,12 +805,6 @@ class SkeletonFilter {
     }
   }
 
-  // y = z - q(-), z's sign the one nearest the prediction (q and -q are one rotation).
-  static Quat<S> innovation(const SegmentFilter& f, const Quat<S>& z) {
-    const Quat<S> q = f.quaternion();
-    return nearest_sign(z, q) - q;
-  }
-
   // The outlier gate on the predicted state: |y|^2 against gate^2 tr(S) / 4, S = P_qq(-) + r I4,
   // about 20 operations. A failing sample starts the segment afresh after reacquire_frames_
   // failing ones in a row that follow each other as a motion can (a real step), or after as many
@@ -824,9 +817,11 @@ class SkeletonFilter {
   // is a state gone wrong (a jump the gyro did not carry), which the gyro's small covariance would
   // take seconds to correct: the segment starts afresh as after a failing run. White noise crosses
   // that line with a chance of 3e-7 per sample (chi-square with 4 degrees of freedom beyond 36).
-  Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& y, const Quat<S>& sample_world, S r,
+  Gate gate_check(int i, const SegmentFilter& f, const Quat<S>& z, const Quat<S>& sample_world, S r,
                   const SegmentReport& report, bool has_rate) {
     if (!gate_on_) return kPass;
+    const Quat<S> q = f.quaternion();
+    const Quat<S> y = nearest_sign(z, q) - q;
     static constexpr S kFour = S(4);
     static constexpr S kSuspectShare =
         S(kInnovationClipSigmas * kInnovationClipSigmas / kNoiseUncertaintyFactor);
