@@ -7,9 +7,11 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "suit_link_samples.hpp"
+#include "suitkf/protocol/calibration_reassembly.hpp"
 #include "suitkf/protocol/cobs.hpp"
 #include "suitkf/protocol/crc.hpp"
 #include "suitkf/protocol/span.hpp"
@@ -287,6 +289,72 @@ TEST(SuitLink, EncoderRejectsOutOfRangeFieldsAndSmallBuffers) {
     EXPECT_EQ((c.command.value = ok, encode_message(c, span).status), Status::kOk) << ok;
   for (const float bad : {3.2f, -4.0f, 1.0f / 0.0f, 0.0f / 0.0f})
     EXPECT_EQ((c.command.value = bad, encode_message(c, span).status), Status::kBadField) << bad;
+}
+
+// A calibration chunk holds 1 to 128 bytes of a record of at most 2048, inside it.
+TEST(SuitLink, CalibrationChunksStayInsideTheirRecord) {
+  Bytes out(kMaxWireFrameSize);
+  const ByteSpan span(out.data(), out.size());
+  Message m;
+  m.type = MessageType::kCalibrationChunk;
+  m.calibration.total = 936;
+  for (const auto& [offset, size, total, ok] :
+       {std::tuple<uint16_t, uint8_t, uint16_t, bool>{0, 128, 936, true},
+        {896, 40, 936, true},
+        {0, 1, 1, true},
+        {0, 0, 936, false},       // no bytes
+        {0, 129, 936, false},     // more than a chunk holds
+        {900, 40, 936, false},    // past the record's end
+        {936, 1, 936, false},     // starts at its end
+        {0, 10, 0, false},        // an empty record
+        {0, 10, 2049, false}}) {  // larger than any record
+    m.calibration.offset = offset;
+    m.calibration.size = size;
+    m.calibration.total = total;
+    EXPECT_EQ(encode_message(m, span).status == Status::kOk, ok) << offset << " " << int(size);
+  }
+  // The decoder: a payload of the fixed part alone has no bytes; one past the record's end.
+  Message got;
+  const auto decode = [&got](const Bytes& w) {
+    return decode_cobs_frame(ConstByteSpan(w.data(), w.size() - 1), got);
+  };
+  const uint8_t type = static_cast<uint8_t>(MessageType::kCalibrationChunk);
+  EXPECT_EQ(decode(raw_frame(kProtocolVersion, type, 4, {0, 0, 10, 0})), Status::kBadLength);
+  EXPECT_EQ(decode(raw_frame(kProtocolVersion, type, 6, {9, 0, 10, 0, 1, 2})), Status::kBadField);
+  EXPECT_EQ(decode(raw_frame(kProtocolVersion, type, 6, {8, 0, 10, 0, 1, 2})), Status::kOk);
+  EXPECT_EQ(got.calibration.size, 2);
+  EXPECT_EQ(got.calibration.bytes[1], 2);
+}
+
+// Chunks join into a record in order; a lost one abandons that record, never mixes two.
+TEST(CalibrationReassembly, JoinsInOrderAndDropsARecordThatLostAChunk) {
+  auto chunk = [](uint16_t offset, uint8_t size, uint16_t total, uint8_t fill) {
+    CalibrationChunk c;
+    c.offset = offset;
+    c.size = size;
+    c.total = total;
+    std::memset(c.bytes, fill, size);
+    return c;
+  };
+  CalibrationReassembly r;
+  EXPECT_FALSE(r.add(chunk(128, 72, 200, 1))) << "no start seen";
+  EXPECT_FALSE(r.add(chunk(0, 128, 200, 2)));
+  EXPECT_FALSE(r.complete());
+  EXPECT_TRUE(r.add(chunk(128, 72, 200, 3)));
+  ASSERT_EQ(r.record_size(), 200u);
+  EXPECT_EQ(r.record()[0], 2);
+  EXPECT_EQ(r.record()[199], 3);
+  // The next report loses its middle chunk: abandoned, and the next one is whole again.
+  EXPECT_FALSE(r.add(chunk(0, 100, 300, 4)));
+  EXPECT_FALSE(r.add(chunk(200, 100, 300, 5)));
+  EXPECT_FALSE(r.complete());
+  EXPECT_EQ(r.abandoned(), 1u);
+  EXPECT_FALSE(r.add(chunk(0, 100, 300, 6)));
+  EXPECT_FALSE(r.add(chunk(100, 100, 250, 7))) << "another total: another record";
+  EXPECT_FALSE(r.add(chunk(0, 128, 130, 8)));
+  EXPECT_TRUE(r.add(chunk(128, 2, 130, 9)));
+  EXPECT_EQ(r.records(), 2u);
+  EXPECT_EQ(r.record()[129], 9);
 }
 
 // --- Streaming decoder: resynchronisation and errors ---------------------------------------------

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "fakes/fake_sensor_source.hpp"
 #include "suitkf/boards/linux/file_config_store.hpp"
 #include "suitkf/estimator/device_defaults.hpp"
+#include "suitkf/protocol/calibration_reassembly.hpp"
 
 namespace suitkf::firmware {
 namespace {
@@ -673,6 +675,57 @@ TEST(DeviceLoop, FramesWithNoHostAttachedAreCountedAsDropped) {
   rig.link.set_attached(false);
   rig.run(7);
   EXPECT_EQ(rig.loop.diagnostics().link_dropped(), 7u);
+}
+
+// The record the loop's calibration reports join into, from the link's chunks in order.
+std::vector<std::vector<uint8_t>> reported_records(const FakeHostLink& link) {
+  protocol::CalibrationReassembly joined;
+  std::vector<std::vector<uint8_t>> out;
+  for (const protocol::Message& m : link.of_type(MessageType::kCalibrationChunk))
+    if (joined.add(m.calibration))
+      out.emplace_back(joined.record(), joined.record() + joined.record_size());
+  return out;
+}
+
+CalibrationRecord decoded(const std::vector<uint8_t>& bytes, uint32_t hash) {
+  CalibrationRecord r;
+  EXPECT_EQ(decode_calibration(protocol::ConstByteSpan(bytes.data(), bytes.size()), hash, &r),
+            RecordStatus::kOk);
+  return r;
+}
+
+// The host learns the calibration the stream runs on: the whole record after Start, one chunk
+// per pose frame, and again after every change (here a joint axis), the new axis in it; nothing
+// while stopped.
+TEST(DeviceLoop, TheCalibrationIsReportedAfterStartAndAfterEveryChange) {
+  Rig rig(all_sensors(), true, kJointedChainSuit, true);
+  rig.run(3);
+  EXPECT_TRUE(rig.link.of_type(MessageType::kCalibrationChunk).empty()) << "not streaming";
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  rig.run(4);
+  // 4 segments: 12 + 4 x 40 + 4 = 176 bytes, two chunks (128 + 48) after two pose frames.
+  ASSERT_EQ(rig.link.of_type(MessageType::kCalibrationChunk).size(), 2u);
+  std::vector<std::vector<uint8_t>> records = reported_records(rig.link);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].size(), calibration_record_size(kJointedChainSuit.count));
+  CalibrationRecord expected;
+  rig.loop.estimation().export_calibration(&expected);
+  const CalibrationRecord first = decoded(records[0], kJointedChainSuit.topology_hash);
+  EXPECT_EQ(std::memcmp(first.axes, expected.axes, sizeof first.axes), 0);
+  EXPECT_EQ(std::memcmp(first.mounting, expected.mounting, sizeof first.mounting), 0);
+
+  protocol::Command axis = command(protocol::CommandCode::kSetJointAxis, 2);
+  axis.segment = 1;
+  axis.vector[0] = 0.6f;
+  axis.vector[1] = 0.8f;
+  rig.link.inject_command(axis);
+  rig.run(4);
+  records = reported_records(rig.link);
+  ASSERT_EQ(records.size(), 2u);
+  const CalibrationRecord second = decoded(records[1], kJointedChainSuit.topology_hash);
+  EXPECT_EQ(second.axes[1][0][0], 0.6f);
+  EXPECT_EQ(second.axes[1][0][1], 0.8f);
+  EXPECT_EQ(rig.poses().size(), 7u) << "the report costs no pose frame";
 }
 
 }  // namespace

@@ -47,3 +47,13 @@ suitkf_add_guest_test(NAME linux_board_hil LABELS hil NO_GADGET
                       FILES ${hil_rows} TIMEOUT 90)
 # Alone: the guest's one software CPU runs everything in real time (see above).
 set_tests_properties(linux_board_hil PROPERTIES RUN_SERIAL TRUE)
+
+# suitkf calibrate --device against the Linux board fed by a simulated wearer in real time.
+if(TARGET suitkf::logger AND TARGET suitkf::simrun)
+  suitkf_add_test(device_calibration_test SOURCES device_calibration_test.cpp
+                  LIBS suitkf::simrun suitkf::calibration suitkf::linux_tcp LABELS hil SERIAL)
+  target_compile_definitions(device_calibration_test PRIVATE
+                             SUITKF_LINUX_BOARD="$<TARGET_FILE:suitkf-linux-board>"
+                             SUITKF_CLI="$<TARGET_FILE:suitkf>")
+  add_dependencies(device_calibration_test suitkf-linux-board suitkf)
+endif()

@@ -21,6 +21,8 @@ inline bool same_message(const protocol::Message& a, const protocol::Message& b)
       return a.pose == b.pose;
     case MessageType::kDiagnostics:
       return a.diagnostics == b.diagnostics;
+    case MessageType::kCalibrationChunk:
+      return a.calibration == b.calibration;
     case MessageType::kCommand:
       return a.command == b.command;
     case MessageType::kAck:
@@ -66,6 +68,17 @@ inline std::vector<protocol::Message> sample_messages() {
   diag.type = MessageType::kDiagnostics;
   diag.diagnostics = {0xFFFFFFFFFFull, 23987, 12, 34, 410, 655, 3, 1};
   all.push_back(diag);
+  // A calibration record's first and last chunks (the last shorter), zeros among the bytes.
+  for (const uint16_t offset : {uint16_t{0}, uint16_t{896}}) {
+    Message chunk;
+    chunk.type = MessageType::kCalibrationChunk;
+    chunk.calibration.offset = offset;
+    chunk.calibration.total = 936;
+    chunk.calibration.size = static_cast<uint8_t>(offset == 0 ? kCalibrationChunkCapacity : 40);
+    for (size_t i = 0; i < chunk.calibration.size; ++i)
+      chunk.calibration.bytes[i] = static_cast<uint8_t>(i % 3 == 0 ? 0 : 0xA0 + i);
+    all.push_back(chunk);
+  }
   const Command commands[] = {
       {1, CommandCode::kStart},
       {2, CommandCode::kStop},

@@ -27,6 +27,7 @@ constexpr const char* kCalibrateUsage =
     "usage: suitkf calibrate REC.csv [--map MAP] [--pose-frames A:B [--pose n|t]]\n"
     "                        [--functional-frames C:D] [--min-excitation DEG] [-o CAL]\n"
     "       suitkf calibrate REC.csv [--map MAP] --find-pose\n"
+    "       suitkf calibrate --device SPEC ... (a live suit, guided: --device SPEC --help)\n"
     "  REC is a suit recording (docs/recording_format.md: time, then per sensor qw..qz and\n"
     "  optionally its gyro and accelerometer)\n"
     "  --map MAP                which segment each sensor sits on, and the recording's up axis\n"
@@ -119,6 +120,14 @@ void print_dof_violations(const std::vector<double>& before, const std::vector<d
 }  // namespace
 
 int run_calibrate(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i)
+    if (std::string(argv[i]) == "--device") {
+#ifdef SUITKF_HAVE_LOGGER
+      return run_calibrate_device(argc, argv);
+#else
+      return usage_error("--device needs the host link (this build has no logger)");
+#endif
+    }
   Args args(argc, argv);
   if (args.take_flag("--help") || args.take_flag("-h")) {
     std::fputs(kCalibrateUsage, stdout);

@@ -10,6 +10,7 @@ namespace suitkf::cli {
 
 int run_edit(int argc, char** argv);
 int run_calibrate(int argc, char** argv);  // cmd_calibrate.cpp
+int run_calibrate_device(int argc, char** argv);  // --device: cmd_calibrate_device.cpp
 int run_bench(int argc, char** argv);
 int run_figures(int argc, char** argv);
 int run_export(int argc, char** argv);

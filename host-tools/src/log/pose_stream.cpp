@@ -1,5 +1,7 @@
 #include "suitkf/log/pose_stream.hpp"
 
+#include "suitkf/protocol/calibration_reassembly.hpp"
+
 namespace suitkf::log {
 namespace {
 
@@ -24,6 +26,7 @@ void account_sequence(PoseStream& s, uint32_t seq) {
 PoseStream decode_pose_stream(const std::vector<Record>& records, uint8_t source) {
   PoseStream s;
   protocol::Message m;
+  protocol::CalibrationReassembly calibration;
   for (const Record& r : records) {
     if (r.type != RecordType::kLinkFrame || r.source != source) continue;
     if (protocol::decode_cobs_frame(protocol::ConstByteSpan(r.payload.data(), r.payload.size()),
@@ -45,6 +48,11 @@ PoseStream decode_pose_stream(const std::vector<Record>& records, uint8_t source
       }
       case protocol::MessageType::kDiagnostics:
         s.diagnostics.push_back(m.diagnostics);
+        break;
+      case protocol::MessageType::kCalibrationChunk:
+        if (calibration.add(m.calibration))
+          s.calibrations.emplace_back(calibration.record(),
+                                      calibration.record() + calibration.record_size());
         break;
       case protocol::MessageType::kCommand:
       case protocol::MessageType::kAck:

@@ -50,6 +50,9 @@ void LinkSession::on_frame(const uint8_t* frame, size_t size, uint64_t now_us) {
       stats_.has_diagnostics = true;
       stats_.diagnostics = message_.diagnostics;
       break;
+    case protocol::MessageType::kCalibrationChunk:
+      calibration_.add(message_.calibration);
+      break;
     case protocol::MessageType::kAck:
       ack_seen_ = true;
       last_ack_ = message_.ack;
@@ -73,6 +76,7 @@ void LinkSession::on_pose(const protocol::PoseFrame& pose, uint64_t now_us) {
   }
   ++stats_.poses;
   last_pose_ = pose;
+  if (pose_sink_) pose_sink_(pose);
   const int64_t offset = static_cast<int64_t>(now_us) - static_cast<int64_t>(pose.timestamp_us);
   if (!have_offset_ || offset < min_offset_us_) {
     min_offset_us_ = offset;

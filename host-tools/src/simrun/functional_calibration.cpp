@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "suitkf/bvh/bvh_pose.hpp"
-#include "suitkf/calibration/wearer_facing.hpp"
+#include "suitkf/calibration/streamed_functional_fit.hpp"
 #include "suitkf/estimator/topologies/suit23_joints.hpp"
 
 namespace suitkf::simrun {
@@ -110,42 +110,16 @@ FunctionalSession functional_session(const ClipInput& input, const log::KnownTop
 
 void fit_functional_axes(const OrientationSeq& device_world, const log::KnownTopology& suit,
                          const float (*pose_reference)[4], FunctionalSession* session) {
-  const int end = static_cast<int>(device_world.size());
-  auto reference = [pose_reference](int segment) {
-    const float* q = pose_reference[segment];
-    return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-  };
-  auto relative_track = [&](int segment, const Eigen::Quaterniond& turn_parent,
-                            const Eigen::Quaterniond& turn_child) {
-    const int parent = suit.segments[segment].parent;
-    std::vector<Eigen::Quaterniond> out;
-    for (int f = session->motion_begin; f < end; ++f)
-      out.push_back((device_world[f][parent] * turn_parent).conjugate() *
-                    (device_world[f][segment] * turn_child));
-    return out;
-  };
-  // The hinges in the device's frames: the wearer's facing.
-  std::vector<calibration::HingeInPose> hinges;
-  for (const FunctionalJoint& fj : session->joints) {
-    const JointSpec& table = topologies::kSuit23Joints[fj.segment];
-    if (table.dof != 1) continue;
-    const std::vector<Eigen::Quaterniond> relative =
-        relative_track(fj.segment, Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity());
-    const calibration::AxisFit fit = calibration::fit_joint_axes(relative, table);
-    if (fit.outcome != calibration::AxisFitOutcome::kFitted) continue;
-    Eigen::Vector3d axis = axis_of(fit.joint, 0);
-    axis *= calibration::flexion_sign(relative, axis, table);
-    hinges.push_back({axis, axis_of(table, 0), reference(suit.segments[fj.segment].parent)});
-  }
-  session->facing_hinges = static_cast<int>(hinges.size());
-  session->facing_fitted_rad = calibration::wearer_facing_rad(hinges);
-  // Every joint in the frames of the turned mountings.
-  for (FunctionalJoint& fj : session->joints) {
-    const int parent = suit.segments[fj.segment].parent;
-    const std::vector<Eigen::Quaterniond> relative = relative_track(
-        fj.segment, calibration::facing_turn(reference(parent), session->facing_fitted_rad),
-        calibration::facing_turn(reference(fj.segment), session->facing_fitted_rad));
-    fj.fitted = calibration::fit_joint_axes(relative, topologies::kSuit23Joints[fj.segment]);
+  std::vector<int> segments;
+  for (const FunctionalJoint& fj : session->joints) segments.push_back(fj.segment);
+  const calibration::StreamedFunctionalFit fit = calibration::fit_streamed_functional_motion(
+      device_world, session->motion_begin, static_cast<int>(device_world.size()), suit.segments,
+      topologies::kSuit23Joints, pose_reference, segments);
+  session->facing_hinges = fit.facing_hinges;
+  session->facing_fitted_rad = fit.facing_rad;
+  for (size_t k = 0; k < session->joints.size(); ++k) {
+    FunctionalJoint& fj = session->joints[k];
+    fj.fitted = fit.joints[k].fit;
     if (fj.fitted.outcome != calibration::AxisFitOutcome::kFitted) continue;
     // A hinge's axis has a sense (its range's); a plane's normal has none.
     double c = direction_of(fj.fitted.joint).dot(direction_of(fj.truth));

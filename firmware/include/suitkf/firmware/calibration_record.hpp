@@ -27,6 +27,8 @@ constexpr size_t calibration_record_size(int segments) {
   return kCalibrationHeaderSize + kCalibrationSegmentSize * static_cast<size_t>(segments) + 4;
 }
 inline constexpr size_t kMaxCalibrationRecordSize = calibration_record_size(kMaxSegments);
+static_assert(kMaxCalibrationRecordSize <= protocol::kMaxReportedRecordSize,
+              "the calibration report must carry the largest record");
 
 struct CalibrationRecord {
   uint32_t topology_hash = 0;

@@ -78,6 +78,7 @@ class DeviceLoop {
     diag_.start(next_us_);
     frames_in_interval_ = 0;
     load_calibration();
+    encode_record();
     send_start_delimiter();
     send_hello();  // at boot, then once a second until the host speaks
     return Status::kOk;
@@ -96,6 +97,7 @@ class DeviceLoop {
     host_spoke_ = false;
     decoder_ = protocol::FrameDecoder{};
     command_count_ = 0;
+    report_offset_ = 0;  // the new host has not seen the calibration
     send_start_delimiter();
     send_hello();
   }
@@ -151,7 +153,10 @@ class DeviceLoop {
     const hal::TimeUs t1 = ports_.clock->now_us();
     diag_.add_frame(static_cast<uint32_t>(t1 - t0));
     encode_pose(est_.filter(), sequence_, instant, &pose_);
-    if (state_.streaming) send(pose_, true);
+    if (state_.streaming) {
+      send(pose_, true);
+      send_report_chunk();
+    }
     ++sequence_;
     if (++frames_in_interval_ >= config_.diagnostics_every_frames) {
       frames_in_interval_ = 0;
@@ -191,6 +196,7 @@ class DeviceLoop {
       sequence_ = 0;
       frames_in_interval_ = 0;
       diag_.start(ports_.clock->now_us());
+      report_offset_ = 0;  // a new stream begins with the calibration it runs on
     }
     if (!host_spoke_ && frame_ > 0 && frame_ % hello_every_frames_ == 0) send_hello();
   }
@@ -224,13 +230,34 @@ class DeviceLoop {
       stored_calibration_ = RecordStatus::kBadValue;
   }
 
-  // After a calibration: the mountings and the joint axes the host has set, for the next boot.
-  void save_calibration() {
-    if (ports_.store == nullptr) return;
+  // The calibration the estimator runs on, as a record: what is stored and what is reported.
+  void encode_record() {
     CalibrationRecord r;
     est_.export_calibration(&r);
-    const size_t n = encode_calibration(r, protocol::ByteSpan(record_, sizeof record_));
-    if (n == 0 || !ports_.store->save(record_, n)) ++store_failures_;
+    record_size_ = encode_calibration(r, protocol::ByteSpan(record_, sizeof record_));
+  }
+
+  // After a calibration: the mountings and the joint axes the host has set, for the next boot,
+  // and for the host, reported from the first chunk again.
+  void save_calibration() {
+    encode_record();
+    report_offset_ = 0;
+    if (ports_.store == nullptr) return;
+    if (record_size_ == 0 || !ports_.store->save(record_, record_size_)) ++store_failures_;
+  }
+
+  // One chunk of the calibration report per pose frame until the record is through: 8 frames
+  // for the 23-segment suit, 140 bytes on a link that carries 240-byte pose frames.
+  void send_report_chunk() {
+    if (report_offset_ >= record_size_) return;
+    protocol::CalibrationChunk c;
+    c.offset = static_cast<uint16_t>(report_offset_);
+    c.total = static_cast<uint16_t>(record_size_);
+    const size_t left = record_size_ - report_offset_;
+    c.size = static_cast<uint8_t>(left < sizeof c.bytes ? left : sizeof c.bytes);
+    for (size_t i = 0; i < c.size; ++i) c.bytes[i] = record_[report_offset_ + i];
+    send(c, false);
+    report_offset_ += c.size;
   }
 
   uint32_t calibration_hold_frames() const {
@@ -292,6 +319,8 @@ class DeviceLoop {
   protocol::Command commands_[kMaxCommandsPerFrame];
   protocol::Command calibration_command_;  // the calibration whose Ack waits for its hold
   uint8_t record_[kMaxCalibrationRecordSize] = {};
+  size_t record_size_ = 0;    // of the record the estimator runs on (record_)
+  size_t report_offset_ = 0;  // of its next chunk to report; record_size_: reported
   RecordStatus stored_calibration_ = RecordStatus::kEmpty;
   uint32_t store_failures_ = 0;
   size_t command_count_ = 0;

@@ -17,8 +17,9 @@ struct BoardIdentity {
   uint16_t board_id = 0;  // numbering: boards/README.md
   const char* name = "";  // up to 16 bytes go into the hello
   uint8_t firmware_major = 0;
-  uint8_t firmware_minor =
-      3;  // 0.2: SetJointAxis, the averaged mounting calibration; 0.3: SetFacing
+  // 0.2: SetJointAxis, the averaged mounting calibration; 0.3: SetFacing; 0.4: the
+  // calibration report (CalibrationChunk).
+  uint8_t firmware_minor = 4;
   uint16_t firmware_patch = 0;
 };
 

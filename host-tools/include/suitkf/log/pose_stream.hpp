@@ -28,6 +28,9 @@ struct PoseStream {
   protocol::DeviceHello hello;  // the last one seen
   std::vector<TimedPose> poses;
   std::vector<protocol::Diagnostics> diagnostics;
+  // Every calibration record the device reported whole (its bytes, not yet checked: the record's
+  // own decoder checks its CRC and topology), in order; the last is the one the stream ended on.
+  std::vector<std::vector<uint8_t>> calibrations;
   std::vector<SequenceGap> gaps;
   uint64_t missed_frames = 0;     // sum of the gaps' counts
   uint64_t duplicate_frames = 0;  // a sequence number seen twice in a row (dropped from poses)

@@ -6,11 +6,14 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
+#include <utility>
 
 #include "suitkf/hal/byte_port.hpp"
 #include "suitkf/log/log_writer.hpp"
 #include "suitkf/logger/wire_frame_splitter.hpp"
+#include "suitkf/protocol/calibration_reassembly.hpp"
 #include "suitkf/protocol/suit_link.hpp"
 
 namespace suitkf::logger {
@@ -48,10 +51,19 @@ class LinkSession {
   // Polls until the Ack for `token` arrives (kOk with *result) or timeout_ms passes (kTimeout).
   hal::IoStatus await_ack(uint16_t token, uint32_t timeout_ms, protocol::AckResult* result);
 
+  // Called with every pose frame as it is decoded (poll and await_ack alike), for a caller that
+  // needs each one and not only the last.
+  void set_pose_sink(std::function<void(const protocol::PoseFrame&)> sink) {
+    pose_sink_ = std::move(sink);
+  }
+
   const SessionStats& stats() const { return stats_; }
   const std::string& log_error() const { return log_error_; }
   // The last decoded pose (valid once stats().poses > 0).
   const protocol::PoseFrame& last_pose() const { return last_pose_; }
+  // The device's calibration report: complete() once a whole record has arrived (since
+  // firmware 0.4, after Start and after every calibration change).
+  const protocol::CalibrationReassembly& calibration() const { return calibration_; }
   // One status line: "240.0 Hz  12345 frames  0 missed  latency +0.4 ms  0 stale".
   std::string status_line() const;
 
@@ -72,6 +84,8 @@ class LinkSession {
   uint16_t next_token_ = 1;
   bool ack_seen_ = false;
   protocol::Ack last_ack_;
+  protocol::CalibrationReassembly calibration_;
+  std::function<void(const protocol::PoseFrame&)> pose_sink_;
   std::string log_error_;
 };
 

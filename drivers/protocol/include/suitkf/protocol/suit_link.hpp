@@ -96,6 +96,11 @@ inline constexpr size_t kPoseSegmentSize = 9;  // 4 x int16 quaternion + u8 stat
 inline constexpr size_t kDiagnosticsPayloadSize = 30;
 inline constexpr size_t kCommandFixedSize = 3;  // token + code
 inline constexpr size_t kAckPayloadSize = 4;
+// A calibration report carries the device's stored record (firmware/calibration_record.hpp) in
+// chunks of up to this many bytes, so that no frame outgrows a pose frame.
+inline constexpr size_t kCalibrationChunkCapacity = 128;
+inline constexpr size_t kCalibrationChunkFixedSize = 4;  // offset + total
+inline constexpr size_t kMaxReportedRecordSize = 2048;   // a record's size is at most this
 
 constexpr size_t pose_payload_size(size_t segments) {
   return kPoseFixedSize + kPoseSegmentSize * segments;
@@ -115,11 +120,12 @@ constexpr size_t wire_frame_size(size_t payload) {
 // Messages
 
 enum class MessageType : uint8_t {
-  kDeviceHello = 0x01,  // controller -> host
-  kPoseFrame = 0x02,    // controller -> host
-  kDiagnostics = 0x03,  // controller -> host
-  kCommand = 0x10,      // host -> controller
-  kAck = 0x11,          // controller -> host
+  kDeviceHello = 0x01,       // controller -> host
+  kPoseFrame = 0x02,         // controller -> host
+  kDiagnostics = 0x03,       // controller -> host
+  kCalibrationChunk = 0x04,  // controller -> host, since firmware 0.4
+  kCommand = 0x10,           // host -> controller
+  kAck = 0x11,               // controller -> host
 };
 
 // Sent by the controller on connection, after a reboot and in answer to nothing in particular
@@ -172,6 +178,18 @@ struct Diagnostics {
   uint16_t filter_time_max_us = 0;   // filter time per frame, max over the interval
   uint32_t link_frames_dropped = 0;  // pose frames not sent because the link was busy
   uint32_t link_rx_errors = 0;       // bad frames received from the host (any decoder error)
+};
+
+// One part of the calibration record the device has stored (and applies): the record's bytes
+// [offset, offset + size) of `total`. The device sends the whole record, chunk by chunk in order,
+// one chunk per pose frame, after Start and after every change of its calibration, so that the
+// host (and a log) holds what the suit runs; the record's own CRC and topology hash check it once
+// it is whole (calibration_reassembly.hpp).
+struct CalibrationChunk {
+  uint16_t offset = 0;
+  uint16_t total = 0;  // the record's size: 1..kMaxReportedRecordSize
+  uint8_t size = 0;    // 1..kCalibrationChunkCapacity, offset + size <= total
+  uint8_t bytes[kCalibrationChunkCapacity] = {};
 };
 
 enum class CommandCode : uint8_t {
@@ -253,12 +271,13 @@ struct Ack {
 };
 
 // A decoded or to-be-encoded message: `type` says which member is meaningful. Not a union, so that
-// every member keeps its defaults; about 450 bytes.
+// every member keeps its defaults; about 590 bytes.
 struct Message {
   MessageType type = MessageType::kDeviceHello;
   DeviceHello hello;
   PoseFrame pose;
   Diagnostics diagnostics;
+  CalibrationChunk calibration;
   Command command;
   Ack ack;
 };
@@ -492,6 +511,32 @@ inline Status read_payload(wire::Reader& r, Diagnostics& m) {
   return Status::kOk;
 }
 
+constexpr bool valid_chunk(const CalibrationChunk& m) {
+  return m.size >= 1 && m.size <= kCalibrationChunkCapacity && m.total >= 1 &&
+         m.total <= kMaxReportedRecordSize && m.offset < m.total && m.size <= m.total - m.offset;
+}
+
+inline Status write_payload(const CalibrationChunk& m, wire::Writer& w) {
+  if (!valid_chunk(m)) return Status::kBadField;
+  w.u16(m.offset);
+  w.u16(m.total);
+  w.bytes(m.bytes, m.size);
+  return Status::kOk;
+}
+
+inline Status read_payload(wire::Reader& r, CalibrationChunk& m) {
+  const size_t length = r.remaining();
+  if (length <= kCalibrationChunkFixedSize ||
+      length > kCalibrationChunkFixedSize + kCalibrationChunkCapacity) {
+    return Status::kBadLength;
+  }
+  m.offset = r.u16();
+  m.total = r.u16();
+  m.size = static_cast<uint8_t>(length - kCalibrationChunkFixedSize);
+  r.bytes(m.bytes, m.size);
+  return valid_chunk(m) ? Status::kOk : Status::kBadField;
+}
+
 inline Status check_command_fields(const Command& m) {
   switch (m.code) {
     case CommandCode::kStart:
@@ -625,6 +670,7 @@ constexpr bool known_type(uint8_t t) {
   return t == static_cast<uint8_t>(MessageType::kDeviceHello) ||
          t == static_cast<uint8_t>(MessageType::kPoseFrame) ||
          t == static_cast<uint8_t>(MessageType::kDiagnostics) ||
+         t == static_cast<uint8_t>(MessageType::kCalibrationChunk) ||
          t == static_cast<uint8_t>(MessageType::kCommand) ||
          t == static_cast<uint8_t>(MessageType::kAck);
 }
@@ -642,6 +688,10 @@ struct TypeOf<PoseFrame> {
 template <>
 struct TypeOf<Diagnostics> {
   static constexpr MessageType kType = MessageType::kDiagnostics;
+};
+template <>
+struct TypeOf<CalibrationChunk> {
+  static constexpr MessageType kType = MessageType::kCalibrationChunk;
 };
 template <>
 struct TypeOf<Command> {
@@ -706,6 +756,8 @@ inline EncodeResult encode_message(const Message& m, ByteSpan out) {
       return encode_payload(m.pose, out);
     case MessageType::kDiagnostics:
       return encode_payload(m.diagnostics, out);
+    case MessageType::kCalibrationChunk:
+      return encode_payload(m.calibration, out);
     case MessageType::kCommand:
       return encode_payload(m.command, out);
     case MessageType::kAck:
@@ -739,6 +791,9 @@ inline Status decode_frame(ConstByteSpan frame, Message& out) {
       break;
     case MessageType::kDiagnostics:
       s = link_detail::read_payload(r, out.diagnostics);
+      break;
+    case MessageType::kCalibrationChunk:
+      s = link_detail::read_payload(r, out.calibration);
       break;
     case MessageType::kCommand:
       s = link_detail::read_payload(r, out.command);
@@ -888,6 +943,10 @@ inline bool operator==(const Diagnostics& a, const Diagnostics& b) {
          a.filter_time_mean_us == b.filter_time_mean_us &&
          a.filter_time_max_us == b.filter_time_max_us &&
          a.link_frames_dropped == b.link_frames_dropped && a.link_rx_errors == b.link_rx_errors;
+}
+inline bool operator==(const CalibrationChunk& a, const CalibrationChunk& b) {
+  return a.offset == b.offset && a.total == b.total && a.size == b.size &&
+         a.size <= kCalibrationChunkCapacity && std::memcmp(a.bytes, b.bytes, a.size) == 0;
 }
 inline bool operator==(const Command& a, const Command& b) {
   return a.token == b.token && a.code == b.code && a.segment == b.segment &&
