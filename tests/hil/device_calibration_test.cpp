@@ -10,6 +10,7 @@
 #include <stdlib.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -151,12 +152,15 @@ TEST(DeviceCalibration, AGuidedTakeOnTheBoardFindsTheWearersAxesAndStoresThem) {
     const double error_deg = angle_deg(direction(record.axes[j.segment], j.truth.dof),
                                        direction(axes, j.truth.dof), j.truth.dof == 1);
     EXPECT_LT(error_deg, 3.0) << suit.segments[j.segment].name;
+    std::printf("%-14s axis %.2f deg from the clip's\n", suit.segments[j.segment].name, error_deg);
   }
   // The facing the host found, against where the wearer stood.
   const size_t at = take.output.find("; facing ");
   ASSERT_NE(at, std::string::npos) << take.output;
   const double facing_deg = std::stod(take.output.substr(at + 9));
   EXPECT_NEAR(facing_deg, wearer.session.facing_true_rad * 180 / kPi, 2.0) << take.output;
+  std::printf("facing %.2f deg, the wearer's %.2f\n", facing_deg,
+              wearer.session.facing_true_rad * 180 / kPi);
 }
 
 TEST(DeviceCalibration, AWearerWhoMovesDuringThePoseIsRefusedWithTheReason) {

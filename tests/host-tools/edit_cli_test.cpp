@@ -548,3 +548,40 @@ TEST(FiguresCli, ConstraintsRemoveDofViolationsAndKeepJointsInRangeOnEveryClip) 
 
 }  // namespace
 }  // namespace suitkf
+
+namespace suitkf {
+namespace {
+
+// A calibrated suit's log replays its calibration: the simulated device (the firmware loop on
+// the host, sensors mounted 20 deg off, the wearer calibrated through it) reports the record it
+// runs on into the log; inspect shows it, export writes it, edit uses its axes for the log and
+// for the exported clip, and refuses it for a clip on another skeleton.
+TEST(LogCalibrationCli, ALogOfACalibratedSuitCarriesItsCalibrationToExportAndEdit) {
+  const std::string clip = std::string(SUITKF_DATA_DIR) + "/mocap/cmu/02_01.bvh";
+  const std::string log = temp_path("calibrated.skflog"), cal = temp_path("calibrated.cal");
+  const CliRun sim = run_cli("sim " + clip + " --board host --noise-deg 2 --mounting-deg 20 " +
+                             "--calibrate t-pose --report " + temp_path("sim.json") + " --out " +
+                             temp_path("sim.bvh") + " --log " + log);
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const CliRun inspect = run_cli("inspect " + log);
+  EXPECT_NE(inspect.output.find("calibration reports:"), std::string::npos) << inspect.output;
+  EXPECT_NE(inspect.output.find("valid for the suit"), std::string::npos) << inspect.output;
+  const std::string exported = temp_path("calibrated.bvh");
+  const CliRun exp = run_cli("export " + log + " -o " + exported + " --calibration-out " + cal);
+  ASSERT_EQ(exp.exit_code, 0) << exp.output;
+  const CliRun from_log = run_cli("edit " + log + " -o " + temp_path("from_log.bvh"));
+  EXPECT_EQ(from_log.exit_code, 0) << from_log.output;
+  EXPECT_NE(from_log.output.find("the wearer's calibration the device reported"), std::string::npos)
+      << from_log.output;
+  const CliRun from_clip =
+      run_cli("edit " + exported + " --calibration " + cal + " -o " + temp_path("from_clip.bvh"));
+  EXPECT_EQ(from_clip.exit_code, 0) << from_clip.output;
+  EXPECT_EQ(read(temp_path("from_clip.bvh")).frame_count, read(exported).frame_count);
+  const CliRun other =
+      run_cli("edit " + clip + " --calibration " + cal + " -o " + temp_path("other.bvh"));
+  EXPECT_EQ(other.exit_code, 2) << other.output;
+  EXPECT_NE(other.output.find("suit's skeleton"), std::string::npos) << other.output;
+}
+
+}  // namespace
+}  // namespace suitkf

@@ -41,7 +41,10 @@ constexpr const char* kEditUsage =
     "                      axis (default: data/suit's sensor names, Z up)\n"
     "  --calibration CAL   the wearer's calibration (suitkf calibrate -o): the mountings, and\n"
     "                      the hinge axes it fitted as the joints (default: the sensors taken\n"
-    "                      as aligned with their segments, which no worn suit is)\n"
+    "                      as aligned with their segments, which no worn suit is); for a log\n"
+    "                      or a clip on the suit's skeleton, its axes (suitkf export\n"
+    "                      --calibration-out); a log whose device was calibrated replays\n"
+    "                      the axes it reported by default\n"
     "  --uncertainty U     measurement uncertainty (variance per quaternion component);\n"
     "                      0 reproduces the input, larger is smoother (default 0.005)\n"
     "  --position-uncertainty V\n"
@@ -172,6 +175,31 @@ void print_report(const bvh::Clip& truth, const bvh::Clip& input, const bvh::Cli
                 metrics::constraint_figures(q_out, joints_used).dof_violation_rms_deg);
 }
 
+// A clip on the suit's own skeleton (suitkf export of a log) with the wearer's calibration (its
+// axes: the poses are already in the segments' frames, the mountings were the device's). false
+// after one error line.
+bool suit_calibration_joints(const bvh::Clip& clip, const std::string& calibration_path,
+                             std::vector<JointSpec>* joints) {
+  bool suit = static_cast<int>(clip.joints.size()) == topologies::kSuit23Count;
+  for (size_t j = 0; suit && j < clip.joints.size(); ++j)
+    suit = clip.joints[j].name == topologies::kSuit23[j].name;
+  if (!suit) {
+    std::fprintf(stderr,
+                 "suitkf edit: --calibration needs a recording or a clip on the suit's skeleton "
+                 "(suitkf export of a log)\n");
+    return false;
+  }
+  firmware::CalibrationRecord record;
+  std::string error;
+  if (!calibration::read_calibration_file(
+          calibration_path, calibration::boards_suit().topology_hash, &record, &error)) {
+    std::fprintf(stderr, "suitkf edit: %s\n", error.c_str());
+    return false;
+  }
+  *joints = edit::calibrated_joints(topologies::kSuit23Joints, topologies::kSuit23Count, &record);
+  return true;
+}
+
 // A recording (docs/recording_format.md) as a clip on the suit's skeleton, with the
 // calibration's mountings and its fitted hinge axes as the joints (into *joints; empty without
 // a calibration). false after one error line.
@@ -221,9 +249,31 @@ bool write_joint_file_for(const bvh::Clip& clip, const edit::ClipFilterOptions& 
 
 }  // namespace
 
+// The joints of the calibration a log's device reported last, when it measured any axis (a
+// device on its table reports the table: nothing to replay); empty otherwise.
+std::vector<JointSpec> log_calibration_joints(const log::PoseStream& stream,
+                                              const log::KnownTopology& suit) {
+  const uint32_t hash = calibration::boards_suit().topology_hash;
+  firmware::CalibrationRecord record;
+  if (suit.hash != hash || stream.calibrations.empty() ||
+      firmware::decode_calibration(protocol::ConstByteSpan(stream.calibrations.back().data(),
+                                                           stream.calibrations.back().size()),
+                                   hash, &record) != firmware::RecordStatus::kOk)
+    return {};
+  std::vector<JointSpec> joints =
+      edit::calibrated_joints(topologies::kSuit23Joints, topologies::kSuit23Count, &record);
+  for (int i = 0; i < topologies::kSuit23Count; ++i)
+    for (int a = 0; a < joints[size_t(i)].dof && a < 2; ++a)
+      for (int k = 0; k < 3; ++k)
+        if (joints[size_t(i)].axes[a][k] != topologies::kSuit23Joints[i].axes[a][k]) return joints;
+  return {};
+}
+
 // A BVH clip, or a suitkf log (docs/log_format.md) turned into one on the suit's skeleton
-// (centimetres, as suitkf export writes it). false after one error line.
-bool load_input(const std::string& path, bvh::Clip* clip, edit::ClipUnits* units) {
+// (centimetres, as suitkf export writes it), with the joints of the log's calibration
+// (log_calibration_joints) into *log_joints. false after one error line.
+bool load_input(const std::string& path, bvh::Clip* clip, edit::ClipUnits* units,
+                std::vector<JointSpec>* log_joints) {
   std::ifstream file(path, std::ios::binary);
   char magic[sizeof(log::kFileMagic)] = {};
   file.read(magic, sizeof(magic));
@@ -243,6 +293,7 @@ bool load_input(const std::string& path, bvh::Clip* clip, edit::ClipUnits* units
     }
     *clip = log::poses_to_bvh(stream, *suit, 0.0).clip;
     units->metres_per_unit = 0.01;
+    *log_joints = log_calibration_joints(stream, *suit);
     return true;
   }
   bvh::ParseResult parsed = bvh::read_file(path);
@@ -353,14 +404,20 @@ int run_edit(int argc, char** argv) {
   const std::string& in_path = positional[0];
   bvh::ParseResult parsed;
   const bool recording = is_recording_path(in_path);
-  if ((map_path || calibration_path) && !recording)
-    return usage_error("--map and --calibration are for a recording (IN.csv)");
+  if (map_path && !recording) return usage_error("--map is for a recording (IN.csv)");
   std::vector<JointSpec> calibrated;
   if (recording) {
     if (!load_recording(in_path, map_path, calibration_path, &parsed.clip, &calibrated)) return 2;
     options.units.metres_per_unit = 0.01;  // the suit's skeleton in centimetres
-  } else if (!load_input(in_path, &parsed.clip, &options.units)) {
+  } else if (!load_input(in_path, &parsed.clip, &options.units, &calibrated)) {
     return 2;
+  } else if (calibration_path) {
+    if (!suit_calibration_joints(parsed.clip, *calibration_path, &calibrated)) return 2;
+  } else if (!calibrated.empty()) {
+    std::fprintf(stderr,
+                 "suitkf edit: %s: the joint axes of the wearer's calibration the "
+                 "device reported in the log\n",
+                 in_path.c_str());
   }
   std::optional<std::pair<int, int>> transition_frames;  // at, length
   if (transition) {

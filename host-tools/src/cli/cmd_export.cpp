@@ -6,6 +6,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "suitkf/calibration/suit_calibration.hpp"
+#include "suitkf/firmware/calibration_record.hpp"
 #include "suitkf/log/log_export.hpp"
 #include "suitkf/log/log_reader.hpp"
 
@@ -17,13 +19,17 @@ constexpr const char* kExportUsage =
     "  --source N        which suit of a multi-suit log (default 0)\n"
     "  --suit NAME       skeleton to use when the log has no device hello: suit23 or cmu31\n"
     "  --frame-time S    BVH frame time in seconds (default: the device's nominal rate)\n"
+    "  --calibration-out CAL  also write the calibration the device reported last in the\n"
+    "                    log (firmware 0.4 reports it after Start and every change), for\n"
+    "                    suitkf edit OUT.bvh --calibration CAL: the wearer's joint axes\n"
     "BVH fills frames the host missed with the last received pose, so frame numbers and\n"
     "timing match the device; CSV has one row per received frame.\n";
 
 constexpr const char* kInspectUsage =
     "usage: suitkf inspect LOG\n"
     "  prints what a log holds: records recovered, corrupt or torn ones, and per suit the\n"
-    "  frames received and the sequence gaps (frames the device sent that the host missed)\n";
+    "  frames received, the sequence gaps (frames the device sent that the host missed) and\n"
+    "  the calibration records the device reported\n";
 
 int fail(const char* command, const std::string& message, int code) {
   std::fprintf(stderr, "suitkf %s: %s\n", command, message.c_str());
@@ -40,6 +46,26 @@ void print_recovery(const log::ReadReport& r) {
               r.records, r.corrupt_records, r.skipped_bytes, r.torn_tail_bytes);
 }
 
+// The last calibration the device reported in `stream`, checked against the suit's topology;
+// false with the reason.
+bool last_calibration(const log::PoseStream& stream, uint32_t topology_hash,
+                      firmware::CalibrationRecord* record, std::string* error) {
+  if (stream.calibrations.empty()) {
+    *error =
+        "the log holds no calibration report (firmware before 0.4, or the suit never "
+        "streamed)";
+    return false;
+  }
+  const std::vector<uint8_t>& bytes = stream.calibrations.back();
+  const firmware::RecordStatus st = firmware::decode_calibration(
+      protocol::ConstByteSpan(bytes.data(), bytes.size()), topology_hash, record);
+  if (st != firmware::RecordStatus::kOk) {
+    *error = std::string("the log's last calibration report: ") + firmware::to_string(st);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int run_export(int argc, char** argv) {
@@ -49,8 +75,9 @@ int run_export(int argc, char** argv) {
     return 0;
   }
   std::string error;
-  std::optional<std::string> out, source_text, suit_name, frame_time_text;
+  std::optional<std::string> out, source_text, suit_name, frame_time_text, calibration_out;
   if (!args.take_value("-o", &out, &error) || !args.take_value("--source", &source_text, &error) ||
+      !args.take_value("--calibration-out", &calibration_out, &error) ||
       !args.take_value("--suit", &suit_name, &error) ||
       !args.take_value("--frame-time", &frame_time_text, &error)) {
     return fail("export", error, 2);
@@ -91,6 +118,12 @@ int run_export(int argc, char** argv) {
     return fail("export", "the log has no device hello: name the skeleton with --suit", 2);
   }
 
+  if (calibration_out) {
+    firmware::CalibrationRecord record;
+    if (!last_calibration(stream, suit->hash, &record, &error) ||
+        !calibration::write_calibration_file(*calibration_out, record, &error))
+      return fail("export", error, 1);
+  }
   std::string text;
   int filled = 0;
   if (bvh_out) {
@@ -105,6 +138,8 @@ int run_export(int argc, char** argv) {
   std::printf("%s: %s; wrote %s", positional[0].c_str(), log::describe(stream).c_str(),
               out->c_str());
   if (filled > 0) std::printf(" (%d missed frames held)", filled);
+  if (calibration_out)
+    std::printf("; wrote the device's calibration to %s", calibration_out->c_str());
   std::printf("\n");
   return 0;
 }
@@ -130,6 +165,16 @@ int run_inspect(int argc, char** argv) {
     std::printf("suit %d: %s\n", s, log::describe(stream).c_str());
     for (const log::SequenceGap& g : stream.gaps) {
       std::printf("  missed frames %u..%u (%u)\n", g.first, g.first + g.count - 1, g.count);
+    }
+    if (!stream.calibrations.empty()) {
+      const log::KnownTopology* suit =
+          stream.has_hello ? log::find_topology(stream.hello.topology_hash) : nullptr;
+      firmware::CalibrationRecord record;
+      std::string why;
+      const bool ok = suit != nullptr && last_calibration(stream, suit->hash, &record, &why);
+      std::printf(
+          "  calibration reports: %zu, the last %s\n", stream.calibrations.size(),
+          ok ? "valid for the suit" : (suit == nullptr ? "for an unknown suit" : why.c_str()));
     }
   }
   return 0;

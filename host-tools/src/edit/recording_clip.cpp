@@ -76,9 +76,13 @@ std::vector<JointSpec> calibrated_joints(const JointSpec* table, int count,
   std::vector<JointSpec> joints(table, table + count);
   if (calibration == nullptr) return joints;
   for (int i = 0; i < count && i < calibration->count; ++i) {
-    const float* a = calibration->axes[i][0];
-    if (joints[size_t(i)].dof != 1 || (a[0] == 0 && a[1] == 0 && a[2] == 0)) continue;
-    for (int k = 0; k < 3; ++k) joints[size_t(i)].axes[0][k] = a[k];
+    JointSpec& joint = joints[size_t(i)];
+    if (joint.dof != 1 && joint.dof != 2) continue;
+    for (int axis = 0; axis < joint.dof; ++axis) {
+      const float* a = calibration->axes[i][axis];
+      if (a[0] == 0 && a[1] == 0 && a[2] == 0) continue;  // not recorded
+      for (int k = 0; k < 3; ++k) joint.axes[axis][k] = a[k];
+    }
   }
   return joints;
 }

@@ -32,8 +32,8 @@ struct RecordingOnSuit {
 // recording has fewer than two rows or its times never increase.
 bool recording_to_clip(const RecordingOnSuit& in, bvh::Clip* out, std::string* error);
 
-// The suit table's joints with every axis the calibration fitted (a nonzero first axis of a
-// hinge) put in place of the table's.
+// The suit table's joints with every axis the calibration holds (a nonzero axis of a hinge or a
+// two-axis joint) put in place of the table's.
 std::vector<JointSpec> calibrated_joints(const JointSpec* table, int count,
                                          const firmware::CalibrationRecord* calibration);
 
