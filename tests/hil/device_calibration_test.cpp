@@ -5,7 +5,7 @@
 // sensors' Xbus stream feeds suitkf-linux-board in real time; the real `suitkf calibrate --device
 // tcp:...` guides the take over the board's TCP host link, sends the axes and the facing, and
 // writes the record the board reports back. The wearer does not follow the guide: it keeps its
-// own timeline, long enough in each phase for the host's (countdown 1 s, hold 1 s, motion 12 s).
+// own timeline, long enough in each phase for the host's (countdown 3 s, hold 1 s, motion 12 s).
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
@@ -31,6 +31,9 @@ namespace {
 constexpr double kRateHz = 100;
 constexpr double kTailS = 10;  // standing after the motion, until the host is done
 constexpr double kPi = 3.14159265358979323846;
+// Where the wearer faces, far from the model's forward: a pose cannot sense it, the host must
+// find it from the hinges.
+constexpr double kWearerFacingRad = 2.0;
 
 std::string temp_dir() {
   std::string t = ::testing::TempDir() + "device_calibration_XXXXXX";
@@ -55,6 +58,7 @@ bool make_wearer(double hold_s, Wearer* out, std::string* error) {
                                false))
     return false;
   const log::KnownTopology& suit = *log::find_topology("suit23");
+  input.wearer_facing_rad = kWearerFacingRad;
   out->session = simrun::functional_session(input, suit, hold_s);
   simrun::OrientationSeq truth = out->session.truth_board;
   for (int k = 0; k < int(kTailS * kRateHz); ++k) truth.push_back(out->session.truth_board.front());
@@ -105,7 +109,7 @@ Take run_take(const Wearer& wearer, const std::vector<std::string>& extra) {
                   dir + "/board.out"));
   std::vector<std::string> argv = {
       SUITKF_CLI,   "calibrate", "--device",    "tcp:127.0.0.1:" + port,
-      "--pose",     "t",         "--countdown", "1",
+      "--pose",     "t",         "--countdown", "3",
       "--motion-s", "12",        "-o",          take.record_path};
   argv.insert(argv.end(), extra.begin(), extra.end());
   EXPECT_TRUE(calibrate.start(argv, dir + "/calibrate.out"));
@@ -166,7 +170,7 @@ TEST(DeviceCalibration, AGuidedTakeOnTheBoardFindsTheWearersAxesAndStoresThem) {
 TEST(DeviceCalibration, AWearerWhoMovesDuringThePoseIsRefusedWithTheReason) {
   Wearer wearer;
   std::string error;
-  // The functional motion starts 1.2 s in: during the host's hold (after a 1 s countdown).
+  // The functional motion starts 1.2 s in and lasts 6 s: through the host's hold (3.3 s in).
   ASSERT_TRUE(make_wearer(1.2, &wearer, &error)) << error;
   const Take take = run_take(wearer, {});
   EXPECT_EQ(take.status, 1) << take.output;

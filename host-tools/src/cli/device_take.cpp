@@ -211,6 +211,11 @@ TakeResult run_device_take(logger::LinkSession& link, const firmware::SuitConfig
   link.set_pose_sink([&](const protocol::PoseFrame& p) {
     if (recording) poses.push_back(p);
   });
+  // The hold ends with its Ack: the poses after it, even in the same read, carry the new
+  // mountings and are not the hold's.
+  link.set_ack_sink([&](const protocol::Ack& a) {
+    if (a.code == CommandCode::kCalibrateMounting) recording = false;
+  });
   std::string error;
   auto refuse = [&](const std::string& why) {
     out.refusal = why;
@@ -218,6 +223,7 @@ TakeResult run_device_take(logger::LinkSession& link, const firmware::SuitConfig
     finish(link, s, &finish_error);
     if (!finish_error.empty()) out.refusal += " (and then: " + finish_error + ")";
     link.set_pose_sink(nullptr);
+    link.set_ack_sink(nullptr);
     return out;
   };
 
@@ -329,6 +335,7 @@ TakeResult run_device_take(logger::LinkSession& link, const firmware::SuitConfig
   std::string finish_error;
   finish(link, s, &finish_error);
   link.set_pose_sink(nullptr);
+  link.set_ack_sink(nullptr);
   if (!finish_error.empty()) {
     out.refusal = finish_error;
     return out;

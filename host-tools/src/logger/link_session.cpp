@@ -56,6 +56,7 @@ void LinkSession::on_frame(const uint8_t* frame, size_t size, uint64_t now_us) {
     case protocol::MessageType::kAck:
       ack_seen_ = true;
       last_ack_ = message_.ack;
+      if (ack_sink_) ack_sink_(message_.ack);
       break;
     case protocol::MessageType::kCommand:
       break;  // a controller does not send commands; counted as a frame, ignored

@@ -56,6 +56,8 @@ class LinkSession {
   void set_pose_sink(std::function<void(const protocol::PoseFrame&)> sink) {
     pose_sink_ = std::move(sink);
   }
+  // Called with every Ack as it is decoded, in stream order with the poses.
+  void set_ack_sink(std::function<void(const protocol::Ack&)> sink) { ack_sink_ = std::move(sink); }
 
   const SessionStats& stats() const { return stats_; }
   const std::string& log_error() const { return log_error_; }
@@ -86,6 +88,7 @@ class LinkSession {
   protocol::Ack last_ack_;
   protocol::CalibrationReassembly calibration_;
   std::function<void(const protocol::PoseFrame&)> pose_sink_;
+  std::function<void(const protocol::Ack&)> ack_sink_;
   std::string log_error_;
 };
 
