@@ -158,6 +158,90 @@ TEST(SensorModel, NoiselessGyroIntegratesToTheOrientation) {
   EXPECT_LT(integrated.angularDistance(s.readings[479][1].q_world_sensor) * kRadToDeg, 1e-6);
 }
 
+// The heading error turns the reading about the world's vertical only: the world-frame turn from
+// the clean reading to the erred one is about +Y, and its angle is the heading error.
+double heading_turn_deg(const SensorReading& clean, const SensorReading& erred) {
+  const Eigen::Quaterniond d = erred.q_world_sensor * clean.q_world_sensor.conjugate();
+  const Eigen::AngleAxisd aa(d.w() < 0 ? Eigen::Quaterniond(-d.coeffs()) : d);
+  if (aa.angle() < 1e-9) return 0;
+  EXPECT_GT(std::abs(aa.axis().y()), 1 - 1e-9) << "a turn about the vertical only";
+  return aa.angle() * (aa.axis().y() > 0 ? 1 : -1) * kRadToDeg;
+}
+
+TEST(SensorModel, AHeadingOffsetIsAConstantTurnAboutTheVerticalWithinItsBound) {
+  const auto q = truth(100);
+  SensorModelParams p = clean();
+  const SensorStream base = simulate_sensors(q, kSites, kDt, p, 3);
+  p.heading_offset_deg = 30;
+  const SensorStream off = simulate_sensors(q, kSites, kDt, p, 3);
+  for (int s = 0; s < 2; ++s) {
+    const double first = heading_turn_deg(base.readings[0][s], off.readings[0][s]);
+    EXPECT_LE(std::abs(first), 30.0);
+    EXPECT_GT(std::abs(first), 0.0);
+    for (int f = 1; f < 100; ++f)
+      EXPECT_NEAR(heading_turn_deg(base.readings[f][s], off.readings[f][s]), first, 1e-6);
+  }
+}
+
+TEST(SensorModel, AHeadingWalkGrowsAsTheSquareRootOfTime) {
+  // 400 sensors on one still segment: the RMS heading after t seconds is w sqrt(t).
+  const int frames = int(25.0 / kDt);
+  std::vector<std::vector<Eigen::Quaterniond>> q(frames, {Eigen::Quaterniond::Identity()});
+  const std::vector<SensorSite> sites(400, {0, Eigen::Vector3d::UnitY()});
+  SensorModelParams p = clean();
+  p.heading_walk_deg_per_sqrt_s = 0.3;
+  const SensorStream s = simulate_sensors(q, sites, kDt, p, 11);
+  double sq = 0;
+  for (int k = 0; k < 400; ++k) {
+    SensorReading still;
+    const double h = heading_turn_deg(still, s.readings[frames - 1][k]);
+    sq += h * h;
+  }
+  EXPECT_NEAR(std::sqrt(sq / 400), 0.3 * std::sqrt(25.0), 0.3 * 5 * 0.12);  // 400 draws: 4 % sd
+}
+
+TEST(SensorModel, AScheduledDisturbanceRampsInHoldsAndRampsOut) {
+  const int frames = int(8.0 / kDt);
+  std::vector<std::vector<Eigen::Quaterniond>> q(frames, {Eigen::Quaterniond::Identity()});
+  const std::vector<SensorSite> sites = {{0, Eigen::Vector3d::UnitY()}};
+  SensorModelParams p = clean();
+  p.heading_disturbance_at_s = 2;
+  p.heading_disturbance_s = 4;
+  p.heading_disturbance_ramp_s = 1;
+  p.heading_disturbance_deg = 30;
+  const SensorStream s = simulate_sensors(q, sites, kDt, p, 5);
+  const SensorReading still;
+  auto at = [&](double t) { return heading_turn_deg(still, s.readings[int(t / kDt)][0]); };
+  EXPECT_NEAR(at(1.9), 0, 1e-9);
+  EXPECT_NEAR(std::abs(at(2.5)), 15, 0.2);  // half way up the ramp
+  EXPECT_NEAR(std::abs(at(4.0)), 30, 1e-6);
+  EXPECT_NEAR(std::abs(at(5.5)), 15, 0.2);
+  EXPECT_NEAR(at(6.1), 0, 1e-9);
+  EXPECT_TRUE(s.readings[int(4.0 / kDt)][0].faults & kFaultHeadingDisturbance);
+  EXPECT_FALSE(s.readings[int(1.0 / kDt)][0].faults & kFaultHeadingDisturbance);
+}
+
+// The heading's own generator: switching it on leaves every other error's draws as they were.
+TEST(SensorModel, AHeadingErrorChangesNoOtherDraw) {
+  const auto q = truth(200);
+  SensorModelParams p;
+  p.noise_deg = 1;
+  p.spike_rate_hz = 5;
+  p.quantization_bits = 0;
+  const SensorStream a = simulate_sensors(q, kSites, kDt, p, 7);
+  p.heading_offset_deg = 20;
+  const SensorStream b = simulate_sensors(q, kSites, kDt, p, 7);
+  for (int s = 0; s < 2; ++s) {
+    const double first = heading_turn_deg(a.readings[0][s], b.readings[0][s]);
+    for (int f = 0; f < 200; ++f) {
+      EXPECT_EQ(a.readings[f][s].faults, b.readings[f][s].faults);
+      // A spike turns the erred reading about its own random axis, after the heading.
+      if (a.readings[f][s].faults & kFaultSpike) continue;
+      EXPECT_NEAR(heading_turn_deg(a.readings[f][s], b.readings[f][s]), first, 0.01);
+    }
+  }
+}
+
 TEST(SensorModelFile, RoundTripsAndReportsTheBadLine) {
   SensorModelParams p;
   p.noise_deg = 1.25;

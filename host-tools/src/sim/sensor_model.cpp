@@ -1,5 +1,6 @@
 #include "suitkf/sim/sensor_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -58,6 +59,51 @@ Eigen::Quaterniond quantize(const Eigen::Quaterniond& q, int bits) {
   return r;
 }
 
+// Each frame's heading error (rad about the world's vertical), and whether a disturbance acts
+// (sensor_model.hpp). Its own generator, so that the other errors draw as they did without it.
+std::vector<double> heading_errors(std::mt19937_64& rng, int frames, double dt,
+                                   const SensorModelParams& p, std::vector<bool>* disturbed) {
+  std::vector<double> out(size_t(frames), 0.0);
+  disturbed->assign(size_t(frames), false);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const double offset = p.heading_offset_deg > 0 ? u(rng) * p.heading_offset_deg * kDegToRad : 0;
+  double walk = 0;
+  const double step = p.heading_walk_deg_per_sqrt_s * kDegToRad * std::sqrt(dt);
+  std::vector<int> starts;
+  if (p.heading_disturbance_at_s > 0 && dt > 0)
+    starts.push_back(static_cast<int>(std::lround(p.heading_disturbance_at_s / dt)));
+  if (p.heading_disturbance_rate_hz > 0) {
+    std::uniform_real_distribution<double> chance(0.0, 1.0);
+    const double pr = 1.0 - std::exp(-p.heading_disturbance_rate_hz * dt);
+    for (int f = 0; f < frames; ++f)
+      if (chance(rng) < pr) starts.push_back(f);
+  }
+  std::vector<double> sign;
+  for (size_t k = 0; k < starts.size(); ++k) sign.push_back(gauss(rng) < 0 ? -1.0 : 1.0);
+  const double length = p.heading_disturbance_s,
+               ramp = std::min(p.heading_disturbance_ramp_s, 0.5 * p.heading_disturbance_s);
+  for (int f = 0; f < frames; ++f) {
+    if (step > 0) walk += gauss(rng) * step;
+    double disturbance = 0;
+    for (size_t k = 0; k < starts.size(); ++k) {
+      const double t = (f - starts[k]) * dt;
+      if (t < 0 || t >= length) continue;
+      const double share = ramp > 0 ? std::min({1.0, t / ramp, (length - t) / ramp}) : 1.0;
+      disturbance += sign[k] * share * p.heading_disturbance_deg * kDegToRad;
+      (*disturbed)[size_t(f)] = true;
+    }
+    out[size_t(f)] = offset + walk + disturbance;
+  }
+  return out;
+}
+
+bool has_heading_error(const SensorModelParams& p) {
+  return p.heading_offset_deg > 0 || p.heading_walk_deg_per_sqrt_s > 0 ||
+         ((p.heading_disturbance_rate_hz > 0 || p.heading_disturbance_at_s > 0) &&
+          p.heading_disturbance_deg > 0 && p.heading_disturbance_s > 0);
+}
+
 }  // namespace
 
 SensorStream simulate_sensors(const std::vector<std::vector<Eigen::Quaterniond>>& q_world_segment,
@@ -83,6 +129,14 @@ SensorStream simulate_sensors(const std::vector<std::vector<Eigen::Quaterniond>>
     const std::vector<bool> twists = poisson_windows(rng, frames, p.twist_rate_hz, dt, twist_len);
     const std::vector<bool> drops =
         poisson_windows(rng, frames, p.dropout_rate_hz, dt, dropout_len);
+    std::vector<double> heading;
+    std::vector<bool> disturbed;
+    if (has_heading_error(p)) {
+      std::seed_seq heading_seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
+                                static_cast<uint32_t>(s), 0x48454144u /* "HEAD" */};
+      std::mt19937_64 heading_rng(heading_seq);
+      heading = heading_errors(heading_rng, frames, dt, p, &disturbed);
+    }
     Eigen::Vector3d bias = Eigen::Vector3d::Zero();
     double twist_sign = 1.0;
     const int seg = sites[s].segment;
@@ -102,6 +156,10 @@ SensorStream simulate_sensors(const std::vector<std::vector<Eigen::Quaterniond>>
       const Eigen::Vector3d noise =
           Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)) * (p.noise_deg * kDegToRad);
       q = exp_map(noise) * exp_map(bias) * q;
+      if (!heading.empty()) {
+        q = Eigen::Quaterniond(Eigen::AngleAxisd(heading[size_t(f)], Eigen::Vector3d::UnitY())) * q;
+        if (disturbed[size_t(f)]) r.faults |= kFaultHeadingDisturbance;
+      }
       if (spikes[f]) {
         q = exp_map(random_unit(rng) * p.spike_deg * kDegToRad) * q;
         r.faults |= kFaultSpike;

@@ -28,6 +28,13 @@ const DoubleParam kDoubles[] = {
     {"dropout_duration_s", &SensorModelParams::dropout_duration_s, 0, 60},
     {"latency_s", &SensorModelParams::latency_s, 0, 10},
     {"gyro_noise_rad_s", &SensorModelParams::gyro_noise_rad_s, 0, 100},
+    {"heading_offset_deg", &SensorModelParams::heading_offset_deg, 0, 180},
+    {"heading_walk_deg_per_sqrt_s", &SensorModelParams::heading_walk_deg_per_sqrt_s, 0, 90},
+    {"heading_disturbance_rate_hz", &SensorModelParams::heading_disturbance_rate_hz, 0, 1000},
+    {"heading_disturbance_at_s", &SensorModelParams::heading_disturbance_at_s, 0, 1e6},
+    {"heading_disturbance_deg", &SensorModelParams::heading_disturbance_deg, 0, 180},
+    {"heading_disturbance_s", &SensorModelParams::heading_disturbance_s, 0, 3600},
+    {"heading_disturbance_ramp_s", &SensorModelParams::heading_disturbance_ramp_s, 0, 3600},
 };
 
 std::string normalise(std::string name) {

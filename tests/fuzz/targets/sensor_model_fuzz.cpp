@@ -45,6 +45,13 @@ constexpr Range kRanges[] = {
     {&SensorModelParams::dropout_duration_s, 60},
     {&SensorModelParams::latency_s, 10},
     {&SensorModelParams::gyro_noise_rad_s, 100},
+    {&SensorModelParams::heading_offset_deg, 180},
+    {&SensorModelParams::heading_walk_deg_per_sqrt_s, 90},
+    {&SensorModelParams::heading_disturbance_rate_hz, 1000},
+    {&SensorModelParams::heading_disturbance_at_s, 1e6},
+    {&SensorModelParams::heading_disturbance_deg, 180},
+    {&SensorModelParams::heading_disturbance_s, 3600},
+    {&SensorModelParams::heading_disturbance_ramp_s, 3600},
 };
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }

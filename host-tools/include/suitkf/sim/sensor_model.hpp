@@ -7,8 +7,16 @@
 // (a random walk of a world-frame rotation vector); white noise (a world-frame rotation vector,
 // Gaussian per axis); spikes (a single sample rotated far off, random axis) and twists (a burst
 // of samples rotated about the segment's long axis, the capture errors of the paper's figure 8);
-// dropouts (no sample); and quantisation of the quaternion components as the wire carries them.
-// The gyro (optional) sees the true rate in the sensor frame plus white noise.
+// dropouts (no sample); a heading error (a turn about the world's vertical, +Y: a constant offset,
+// a random walk and magnetic disturbances, as a sensor without a magnetometer or near steel errs
+// while its accelerometer keeps the tilt); and quantisation of the quaternion components as the
+// wire carries them. The gyro (optional) sees the true rate in the sensor frame plus white noise.
+//
+// Heading, for scale: the BNO080's game rotation vector (no magnetometer) drifts 0.5 deg/min in
+// heading in motion, and its magnetometer-aided rotation vector is "typically accurate to 5 deg"
+// in practice, "highly dependent on the environmental conditions" (Hillcrest Labs, BNO080
+// Datasheet 1000-3927, Oct. 2017, 6.7, figure 6-12). A heading walk of w deg/sqrt(s) is off by
+// w sqrt(t) RMS after t s: 0.3 gives 7 deg after ten minutes.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -33,6 +41,18 @@ struct SensorModelParams {
   int quantization_bits = 14;  // fraction bits of the quaternion components; 0: none
   bool gyro = false;
   double gyro_noise_rad_s = 0.02;
+  // Heading (about the world's vertical; none by default). Each sensor's constant offset is drawn
+  // uniformly within +-heading_offset_deg.
+  double heading_offset_deg = 0.0;
+  double heading_walk_deg_per_sqrt_s = 0.0;
+  // Magnetic disturbances: the heading turns by +-heading_disturbance_deg (sign drawn per episode),
+  // ramping in and out over heading_disturbance_ramp_s, for heading_disturbance_s in all; Poisson
+  // at heading_disturbance_rate_hz, and one at heading_disturbance_at_s (0: none).
+  double heading_disturbance_rate_hz = 0.0;
+  double heading_disturbance_at_s = 0.0;
+  double heading_disturbance_deg = 30.0;
+  double heading_disturbance_s = 10.0;
+  double heading_disturbance_ramp_s = 1.0;
 };
 
 struct SensorReading {
@@ -47,6 +67,7 @@ struct SensorReading {
 inline constexpr uint8_t kFaultSpike = 0x01;
 inline constexpr uint8_t kFaultTwist = 0x02;
 inline constexpr uint8_t kFaultDropout = 0x04;
+inline constexpr uint8_t kFaultHeadingDisturbance = 0x08;
 
 // One segment with a sensor: the axis a twist turns about (the bone's direction in the segment
 // frame, unit length).
