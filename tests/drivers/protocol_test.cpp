@@ -282,6 +282,16 @@ TEST(SuitLink, EncoderRejectsOutOfRangeFieldsAndSmallBuffers) {
   c.command.axis = 0;
   c.command.segment = kAllSegments;
   EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "one joint at a time";
+  // A mounting: one named segment, a finite unit quaternion.
+  c.command = Command{};
+  c.command.code = CommandCode::kSetMounting;
+  c.command.segment = 4;
+  EXPECT_EQ(encode_message(c, span).status, Status::kOk);
+  c.command.quaternion[1] = 0.1f;
+  EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "not unit";
+  c.command.quaternion[1] = 0.0f;
+  c.command.segment = kAllSegments;
+  EXPECT_EQ(encode_message(c, span).status, Status::kBadField) << "one segment at a time";
   // A facing: finite, within half a turn either way.
   c.command = Command{};
   c.command.code = CommandCode::kSetFacing;

@@ -728,5 +728,40 @@ TEST(DeviceLoop, TheCalibrationIsReportedAfterStartAndAfterEveryChange) {
   EXPECT_EQ(rig.poses().size(), 7u) << "the report costs no pose frame";
 }
 
+// A stored calibration restored: SetMounting sets a sensed segment's mounting outright and the
+// report carries it; a segment without a sensor, or one past the suit, is a bad argument, and
+// during a pose's hold it is busy (the hold's solution would overwrite it).
+TEST(DeviceLoop, SetMountingRestoresAStoredMountingAndReportsIt) {
+  Rig rig(all_sensors(), true, kJointedChainSuit, true);
+  rig.link.inject_command(command(protocol::CommandCode::kStart, 1));
+  protocol::Command mount = command(protocol::CommandCode::kSetMounting, 2);
+  mount.segment = 2;
+  mount.quaternion[0] = 0.6f;
+  mount.quaternion[2] = 0.8f;
+  rig.link.inject_command(mount);
+  protocol::Command beyond = mount;
+  beyond.token = 3;
+  beyond.segment = 9;
+  rig.link.inject_command(beyond);
+  rig.run(4);
+  const float* held = rig.loop.estimation().model().segments[2].q_sensor_segment;
+  EXPECT_EQ(held[0], 0.6f);
+  EXPECT_EQ(held[2], 0.8f);
+  auto acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 3u);
+  EXPECT_EQ(acks[1].ack.result, protocol::AckResult::kOk);
+  EXPECT_EQ(acks[2].ack.result, protocol::AckResult::kBadArgument);
+  const std::vector<std::vector<uint8_t>> records = reported_records(rig.link);
+  ASSERT_FALSE(records.empty());
+  EXPECT_EQ(decoded(records.back(), kJointedChainSuit.topology_hash).mounting[2][2], 0.8f);
+  rig.link.inject_command(command(protocol::CommandCode::kCalibrateMounting, 4));
+  mount.token = 5;
+  rig.link.inject_command(mount);
+  rig.run(2);
+  acks = rig.link.of_type(MessageType::kAck);
+  ASSERT_EQ(acks.size(), 4u) << "the hold's Ack comes when it ends";
+  EXPECT_EQ(acks[3].ack.result, protocol::AckResult::kBusy);
+}
+
 }  // namespace
 }  // namespace suitkf::firmware

@@ -82,9 +82,18 @@ struct Take {
   int status = -1;
   std::string output;
   std::string record_path;
+  std::string board_record_path;  // what the board stored
 };
 
-// The board fed by the wearer, and `suitkf calibrate --device` against it.
+std::string file_bytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream text;
+  text << f.rdbuf();
+  return text.str();
+}
+
+// The board fed by the wearer (its calibration kept in board.cal), and `suitkf calibrate
+// --device` against it with `extra` (default: the guided take, writing wearer.cal).
 Take run_take(const Wearer& wearer, const std::vector<std::string>& extra) {
   Take take;
   simrun::SensorFeed feed;
@@ -102,15 +111,16 @@ Take run_take(const Wearer& wearer, const std::vector<std::string>& extra) {
   const std::string dir = temp_dir();
   const std::string port = std::to_string(free_port());
   take.record_path = dir + "/wearer.cal";
+  take.board_record_path = dir + "/board.cal";
   ChildProcess board, calibrate;
   EXPECT_TRUE(
       board.start({SUITKF_LINUX_BOARD, "--sensors-tcp", "127.0.0.1:" + std::to_string(feed.port()),
-                   "--host-tcp", port, "--rate", "100", "--calibration", dir + "/board.cal"},
+                   "--host-tcp", port, "--rate", "100", "--calibration", take.board_record_path},
                   dir + "/board.out"));
-  std::vector<std::string> argv = {
-      SUITKF_CLI,   "calibrate", "--device",    "tcp:127.0.0.1:" + port,
-      "--pose",     "t",         "--countdown", "3",
-      "--motion-s", "12",        "-o",          take.record_path};
+  std::vector<std::string> argv = {SUITKF_CLI, "calibrate", "--device", "tcp:127.0.0.1:" + port};
+  if (extra.empty())
+    argv.insert(argv.end(),
+                {"--pose", "t", "--countdown", "3", "--motion-s", "12", "-o", take.record_path});
   argv.insert(argv.end(), extra.begin(), extra.end());
   EXPECT_TRUE(calibrate.start(argv, dir + "/calibrate.out"));
   take.status = calibrate.wait(60000);
@@ -165,6 +175,14 @@ TEST(DeviceCalibration, AGuidedTakeOnTheBoardFindsTheWearersAxesAndStoresThem) {
   EXPECT_NEAR(facing_deg, wearer.session.facing_true_rad * 180 / kPi, 2.0) << take.output;
   std::printf("facing %.2f deg, the wearer's %.2f\n", facing_deg,
               wearer.session.facing_true_rad * 180 / kPi);
+  EXPECT_EQ(file_bytes(take.board_record_path), file_bytes(take.record_path))
+      << "the record written is the one the board stored";
+
+  // Restored on another controller (a fresh board, nothing stored): it stores the same bytes.
+  const Take restored = run_take(wearer, {"--upload", take.record_path});
+  ASSERT_EQ(restored.status, 0) << restored.output;
+  EXPECT_NE(restored.output.find("the device holds"), std::string::npos) << restored.output;
+  EXPECT_EQ(file_bytes(restored.board_record_path), file_bytes(take.record_path));
 }
 
 TEST(DeviceCalibration, AWearerWhoMovesDuringThePoseIsRefusedWithTheReason) {

@@ -104,6 +104,14 @@ inline std::vector<protocol::Message> sample_messages() {
   axis.command.vector[0] = 0.6f;
   axis.command.vector[2] = -0.8f;
   all.push_back(axis);
+  Message mounting;
+  mounting.type = MessageType::kCommand;
+  mounting.command.token = 8;
+  mounting.command.code = CommandCode::kSetMounting;
+  mounting.command.segment = 22;
+  mounting.command.quaternion[0] = 0.6f;
+  mounting.command.quaternion[3] = -0.8f;
+  all.push_back(mounting);
   Message ack;
   ack.type = MessageType::kAck;
   ack.ack = {0xBEEF, CommandCode::kCalibrateMounting, AckResult::kFailed};

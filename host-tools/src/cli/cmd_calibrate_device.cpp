@@ -20,6 +20,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: suitkf calibrate --device SPEC [--pose n|t] [--countdown S] [--motion-s S]\n"
     "                        [--weight W] [--partial] [--min-excitation DEG] [-o CAL]\n"
+    "       suitkf calibrate --device SPEC --upload CAL\n"
     "  Calibrates the wearer of a live suit, guiding them on the terminal: they stand in the\n"
     "  pose (the device solves every sensor's mounting), then bend each knee and elbow and\n"
     "  circle each ankle and wrist while the device streams with its constraints off; the host\n"
@@ -37,6 +38,9 @@ constexpr const char* kUsage =
     "  --min-excitation DEG  the least RMS rotation about an axis, over the frames in which\n"
     "                     the joint moved, that determines it (default 5)\n"
     "  -o CAL             also write the device's stored record (for suitkf edit --calibration)\n"
+    "  --upload CAL       restore a stored calibration on the device instead (a saved take, a\n"
+    "                     replacement controller): every mounting and joint axis, checked against\n"
+    "                     what the device reports back\n"
     "The take is refused, with the reason, when a segment moved during the pose, a sensor was\n"
     "silent, or the motion did not determine a joint.\n";
 
@@ -90,8 +94,9 @@ int run_calibrate_device(int argc, char** argv) {
     return 0;
   }
   std::string error;
-  std::optional<std::string> device, pose, countdown, motion, weight, excitation, out_path;
+  std::optional<std::string> device, pose, countdown, motion, weight, excitation, out_path, upload;
   if (!args.take_value("--device", &device, &error) || !args.take_value("--pose", &pose, &error) ||
+      !args.take_value("--upload", &upload, &error) ||
       !args.take_value("--countdown", &countdown, &error) ||
       !args.take_value("--motion-s", &motion, &error) ||
       !args.take_value("--weight", &weight, &error) ||
@@ -157,6 +162,16 @@ int run_calibrate_device(int argc, char** argv) {
                hello.firmware_minor, hello.firmware_patch, hello.segment_count,
                hello.frame_rate_hz);
 
+  if (upload) {
+    firmware::CalibrationRecord record;
+    if (!calibration::read_calibration_file(*upload, suit.topology_hash, &record, &error))
+      return fail(error, 1);
+    const UploadResult up = upload_calibration(link, suit, record);
+    if (!up.ok) return fail("upload: " + up.error, 1);
+    std::printf("the device holds %s: %d mountings and %d joint axes, as its report shows\n",
+                upload->c_str(), up.mountings, up.axes);
+    return 0;
+  }
   const TakeResult take = run_device_take(link, suit, settings, stderr);
   print_take(take, suit);
   if (!take.ok) return fail("take refused: " + take.refusal, 1);

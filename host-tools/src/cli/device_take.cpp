@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "suitkf/firmware/mounting_calibration.hpp"
 
@@ -39,6 +40,8 @@ const char* command_name(CommandCode c) {
       return "SetJointAxis";
     case CommandCode::kSetFacing:
       return "SetFacing";
+    case CommandCode::kSetMounting:
+      return "SetMounting";
   }
   return "?";
 }
@@ -341,6 +344,67 @@ TakeResult run_device_take(logger::LinkSession& link, const firmware::SuitConfig
     return out;
   }
   out.ok = true;
+  return out;
+}
+
+UploadResult upload_calibration(logger::LinkSession& link, const firmware::SuitConfig& suit,
+                                const firmware::CalibrationRecord& record) {
+  UploadResult out;
+  for (int i = 0; i < suit.count && out.error.empty(); ++i) {
+    if (!suit.segments[i].has_sensor) continue;
+    protocol::Command c = plain(CommandCode::kSetMounting);
+    c.segment = static_cast<uint8_t>(i);
+    for (int k = 0; k < 4; ++k) c.quaternion[k] = record.mounting[i][k];
+    if (command(link, c, kAckTimeoutMs, &out.error)) ++out.mountings;
+  }
+  for (int i = 0; i < suit.count && out.error.empty(); ++i) {
+    const int dof = suit.joints[i].dof;
+    for (int a = 0; a < dof && dof <= 2 && out.error.empty(); ++a) {
+      const float* v = record.axes[i][a];
+      if (v[0] == 0 && v[1] == 0 && v[2] == 0) continue;  // not recorded
+      protocol::Command c = plain(CommandCode::kSetJointAxis);
+      c.segment = static_cast<uint8_t>(i);
+      c.axis = static_cast<uint8_t>(a);
+      for (int k = 0; k < 3; ++k) c.vector[k] = v[k];
+      if (command(link, c, kAckTimeoutMs, &out.error)) ++out.axes;
+    }
+  }
+  if (!out.error.empty()) return out;
+  if (!reports_calibration(link.stats().hello)) {
+    out.error = "the device does not report its calibration (firmware before 0.4): not checked";
+    return out;
+  }
+  // A stream's first chunks report the calibration it runs on.
+  const uint32_t before = link.calibration().records();
+  if (!command(link, plain(CommandCode::kStart), kAckTimeoutMs, &out.error)) return out;
+  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(kReportTimeoutS));
+  while (link.calibration().records() == before && Clock::now() < end)
+    if (link.poll(20) != hal::IoStatus::kOk) break;
+  std::string stop_error;
+  command(link, plain(CommandCode::kStop), kAckTimeoutMs, &stop_error);
+  if (link.calibration().records() == before || !link.calibration().complete()) {
+    out.error = "the device reported no calibration within 3 s of Start";
+    return out;
+  }
+  firmware::CalibrationRecord held;
+  const protocol::CalibrationReassembly& r = link.calibration();
+  const firmware::RecordStatus st = firmware::decode_calibration(
+      protocol::ConstByteSpan(r.record(), r.record_size()), suit.topology_hash, &held);
+  if (st != firmware::RecordStatus::kOk) {
+    out.error = std::string("the device's calibration report: ") + firmware::to_string(st);
+    return out;
+  }
+  for (int i = 0; i < suit.count; ++i) {
+    if (std::memcmp(held.mounting[i], record.mounting[i], sizeof held.mounting[i]) != 0 ||
+        std::memcmp(held.axes[i], record.axes[i], sizeof held.axes[i]) != 0) {
+      out.error = std::string("the device holds another calibration for ") + suit.segments[i].name +
+                  " than the one sent";
+      return out;
+    }
+  }
+  out.ok = stop_error.empty();
+  out.error = stop_error;
   return out;
 }
 

@@ -50,6 +50,19 @@ struct TakeResult {
   firmware::CalibrationRecord record;
 };
 
+struct UploadResult {
+  bool ok = false;
+  std::string error;
+  int mountings = 0, axes = 0;  // commands sent
+};
+
+// Restores a stored calibration (suitkf calibrate -o, export --calibration-out) on a device:
+// every sensed segment's mounting (kSetMounting) and every hinge's and two-axis joint's axes
+// (kSetJointAxis), then checks the record the device reports back against it, bit for bit.
+// Leaves the device stopped.
+UploadResult upload_calibration(logger::LinkSession& link, const firmware::SuitConfig& suit,
+                                const firmware::CalibrationRecord& record);
+
 // `link` is connected to a device that has sent its hello; `suit` is the host's model of it (the
 // hello's topology hash checked by the caller). The guide's lines go to `guide`.
 TakeResult run_device_take(logger::LinkSession& link, const firmware::SuitConfig& suit,

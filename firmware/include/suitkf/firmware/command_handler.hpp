@@ -74,6 +74,12 @@ protocol::AckResult handle_command(const protocol::Command& cmd, bool run_withou
       // A pose still held saves with its solution.
       if (!est->calibrating()) state->calibration_changed = true;
       return AckResult::kOk;
+    case CommandCode::kSetMounting:
+      if (est->calibrating()) return AckResult::kBusy;  // the hold's solution would overwrite it
+      if (est->set_mounting(cmd.segment, cmd.quaternion) != Status::kOk)
+        return AckResult::kBadArgument;
+      state->calibration_changed = true;
+      return AckResult::kOk;
     case CommandCode::kRebootToBootloader:
       if (board == nullptr || !board->has_bootloader()) return AckResult::kUnsupported;
       state->reboot = true;

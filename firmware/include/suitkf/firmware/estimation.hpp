@@ -100,6 +100,17 @@ class Estimation {
     return Status::kOk;
   }
 
+  // A segment's mounting set outright (protocol kSetMounting: a stored calibration restored),
+  // then a restart on it. It is no pose's solution: a later facing does not turn it.
+  Status set_mounting(int segment, const float (&q)[4]) {
+    if (segment < 0 || segment >= model_.count || !model_.segments[segment].has_sensor ||
+        !suitkf::detail::is_unit(q, 4))
+      return Status::kBadArgument;
+    for (int k = 0; k < 4; ++k) model_.segments[segment].q_sensor_segment[k] = q[k];
+    posed_[segment] = false;
+    return reset();
+  }
+
   // The calibration as stored: every segment's mounting and its joint's first two axes.
   void export_calibration(CalibrationRecord* r) const {
     *r = CalibrationRecord{};

@@ -210,6 +210,9 @@ enum class CommandCode : uint8_t {
   // so sending it twice is sending it once. Since firmware 0.3; an older device counts it as a
   // receive error and sends no Ack.
   kSetFacing = 8,
+  // segment, quaternion: the segment's mounting (q_sensor_segment, w x y z, unit), absolute: a
+  // stored calibration restored (suitkf calibrate --device --upload). Since firmware 0.4.
+  kSetMounting = 9,
 };
 
 enum class CalibrationPose : uint8_t {
@@ -229,6 +232,7 @@ struct Command {
   uint32_t magic = 0;                              // kRebootToBootloader
   uint8_t axis = 0;                                // kSetJointAxis: 0 or 1
   float vector[3] = {0, 0, 0};                     // kSetJointAxis: unit, IEEE-754 binary32
+  float quaternion[4] = {1, 0, 0, 0};              // kSetMounting: unit, w x y z
 };
 
 // A joint axis sent as a command is unit when its norm is within this of 1.
@@ -252,6 +256,8 @@ constexpr size_t command_payload_size(CommandCode code) {
       return kCommandFixedSize + 1 + 1 + 3 * 4;
     case CommandCode::kSetFacing:
       return kCommandFixedSize + 4;
+    case CommandCode::kSetMounting:
+      return kCommandFixedSize + 1 + 4 * 4;
   }
   return 0;  // not a command code
 }
@@ -417,7 +423,7 @@ class Reader {
 
 namespace link_detail {
 
-constexpr bool valid_command_code(uint8_t c) { return c >= 1 && c <= 8; }
+constexpr bool valid_command_code(uint8_t c) { return c >= 1 && c <= 9; }
 constexpr bool valid_ack_result(uint8_t r) { return r <= 4; }
 constexpr bool valid_segment_index(uint8_t s) { return s < kMaxSegments || s == kAllSegments; }
 
@@ -571,6 +577,17 @@ inline Status check_command_fields(const Command& m) {
                      m.value <= kMaxFacingRad
                  ? Status::kOk
                  : Status::kBadField;
+    case CommandCode::kSetMounting: {
+      if (m.segment >= kMaxSegments) return Status::kBadField;  // one segment, named
+      float norm2 = 0.0f;
+      for (const float v : m.quaternion) {
+        if (!wire::bits_finite(wire::float_bits(v))) return Status::kBadField;
+        norm2 += v * v;
+      }
+      const float tolerance = 2.0f * kAxisUnitTolerance;
+      return norm2 >= 1.0f - tolerance && norm2 <= 1.0f + tolerance ? Status::kOk
+                                                                    : Status::kBadField;
+    }
   }
   return Status::kBadField;
 }
@@ -600,6 +617,10 @@ inline Status write_payload(const Command& m, wire::Writer& w) {
       break;
     case CommandCode::kSetFacing:
       w.f32(m.value);
+      break;
+    case CommandCode::kSetMounting:
+      w.u8(m.segment);
+      for (const float v : m.quaternion) w.f32(v);
       break;
     case CommandCode::kStart:
     case CommandCode::kStop:
@@ -636,6 +657,10 @@ inline Status read_payload(wire::Reader& r, Command& m) {
       break;
     case CommandCode::kSetFacing:
       m.value = wire::bits_float(r.u32());
+      break;
+    case CommandCode::kSetMounting:
+      m.segment = r.u8();
+      for (float& v : m.quaternion) v = wire::bits_float(r.u32());
       break;
     case CommandCode::kStart:
     case CommandCode::kStop:
@@ -954,7 +979,8 @@ inline bool operator==(const Command& a, const Command& b) {
          a.magic == b.magic && a.axis == b.axis &&
          wire::float_bits(a.vector[0]) == wire::float_bits(b.vector[0]) &&
          wire::float_bits(a.vector[1]) == wire::float_bits(b.vector[1]) &&
-         wire::float_bits(a.vector[2]) == wire::float_bits(b.vector[2]);
+         wire::float_bits(a.vector[2]) == wire::float_bits(b.vector[2]) &&
+         std::memcmp(a.quaternion, b.quaternion, sizeof a.quaternion) == 0;
 }
 inline bool operator==(const Ack& a, const Ack& b) {
   return a.token == b.token && a.code == b.code && a.result == b.result;
