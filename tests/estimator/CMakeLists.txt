@@ -11,6 +11,8 @@ suitkf_add_test(estimator_foot_contact_test SOURCES foot_contact_test.cpp LIBS s
 suitkf_add_test(fixed_point_test SOURCES fixed_point_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(gyro_reacquisition_test SOURCES gyro_reacquisition_test.cpp LIBS suitkf::estimator
                 LABELS unit)
+suitkf_add_test(heading_alignment_test SOURCES heading_alignment_test.cpp LIBS suitkf::estimator
+                LABELS unit)
 suitkf_add_test(innovation_adaptation_test SOURCES innovation_adaptation_test.cpp
                 LIBS suitkf::estimator LABELS unit)
 # The filter's paths of a core without SIMD (Cortex-M), on the host: Eigen not vectorising.

@@ -155,3 +155,39 @@ TEST(SimHost, ABadBoardOrProtocolIsAnInputErrorBeforeAnythingRuns) {
 
 }  // namespace
 }  // namespace suitkf::simrun
+
+namespace suitkf::simrun {
+namespace {
+
+// The heading alignment (an experiment, off on the boards) through the device loop: every sensor
+// turned about the vertical by up to 30 deg, which the filter alone passes through (a knee 31 deg
+// off); with the alignment the knees and elbows come back near the run without heading errors.
+TEST(SimHost, TheHeadingAlignmentRemovesSensorHeadingErrorsAtTheHinges) {
+  std::string error;
+  const SimOptions clean = host_options(3, "sim_host_heading_clean");
+  SimResult reference;
+  ASSERT_TRUE(run_simulation(clean, &reference, &error)) << error;
+  SimOptions o = host_options(3, "sim_host_heading");
+  o.constraint_weight = -1;  // the boards' defaults
+  ASSERT_TRUE(set_suit_sensor_param("heading-offset-deg", "30", &o.model, &error)) << error;
+  SimResult off, on;
+  ASSERT_TRUE(run_simulation(o, &off, &error)) << error;
+  o.run.heading_alignment = true;
+  ASSERT_TRUE(run_simulation(o, &on, &error)) << error;
+  auto joint = [](const SimResult& r, const std::string& name) {
+    for (const JointError& j : r.figures.joints)
+      if (j.joint == name) return j.filtered_deg;
+    ADD_FAILURE() << name;
+    return 0.0;
+  };
+  double sum_on = 0, sum_off = 0;
+  for (const char* hinge : {"LeftLeg", "RightLeg", "LeftForeArm", "RightForeArm"}) {
+    EXPECT_LT(joint(on, hinge), 2.0 * joint(reference, hinge) + 0.5) << hinge;
+    sum_on += joint(on, hinge);
+    sum_off += joint(off, hinge);
+  }
+  EXPECT_LT(sum_on, 0.3 * sum_off) << "the offsets are drawn per sensor: some hinges' are small";
+}
+
+}  // namespace
+}  // namespace suitkf::simrun

@@ -51,6 +51,8 @@ constexpr const char* kSimUsage =
     "  --timeout-s S      give up on QEMU after S seconds (default 600)\n"
     "  --uncertainty U    SetUncertainty(all segments) on the device before Start\n"
     "  --weight W         SetConstraintWeight(all segments) on the device before Start\n"
+    "  --heading-alignment on|off  board host only, an experiment (not the boards' default):\n"
+    "                     each sensor's heading error estimated through the hinges\n"
     "  --calibrate t-pose the wearer calibrates first: 2 s in the clip skeleton's T-pose with\n"
     "                     CalibrateMounting(T-pose) sent after Start (the device averages 1 s\n"
     "                     of it), then 1 s turning into the clip; the suit's segment frames\n"
@@ -107,11 +109,11 @@ struct Parsed {
   std::vector<std::pair<std::string, std::string>> sensor_params;  // in order
 };
 
-const char* const kOptions[] = {"--board",     "--protocol",    "--transport", "--sensor-model",
-                                "--seed",      "--report",      "--out",       "--log",
-                                "--plot",      "--joints",      "--elf",       "--qemu",
-                                "--timeout-s", "--uncertainty", "--weight",    "--first-frame",
-                                "--frames",    "--priority",    "--calibrate"};
+const char* const kOptions[] = {
+    "--board",       "--protocol", "--transport", "--sensor-model", "--seed",
+    "--report",      "--out",      "--log",       "--plot",         "--joints",
+    "--elf",         "--qemu",     "--timeout-s", "--uncertainty",  "--weight",
+    "--first-frame", "--frames",   "--priority",  "--calibrate",    "--heading-alignment"};
 
 bool parse(int argc, char** argv, Parsed* p, std::string* error) {
   for (int i = 0; i < argc; ++i) {
@@ -213,6 +215,18 @@ int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* 
       return 2;
     }
     o->calibrate = true;
+  }
+  if (p.options.count("--heading-alignment")) {
+    const std::string v = option(p, "--heading-alignment");
+    if (v != "on" && v != "off") {
+      *error = "--heading-alignment takes on or off";
+      return 2;
+    }
+    o->run.heading_alignment = v == "on";
+    if (o->run.heading_alignment && o->board != "host") {
+      *error = "--heading-alignment on is an experiment of the board 'host' only";
+      return 2;
+    }
   }
   if (p.options.count("--weight")) {
     if (!to_number("--weight", option(p, "--weight"), 0, 1e6, &v, error)) return 2;

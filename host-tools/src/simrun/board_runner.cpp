@@ -58,7 +58,8 @@ BoardRun run_on_host(const BoardInfo& board, const BoardRunOptions& o,
   const auto t0 = std::chrono::steady_clock::now();
   const HostScalar scalar =
       std::string(board.scalar) == "float" ? HostScalar::kFloat : HostScalar::kFixed32;
-  HostBoardRun r = run_host_board(scalar, sensor_bytes, host_bytes, o.max_frames);
+  HostBoardRun r =
+      run_host_board(scalar, sensor_bytes, host_bytes, o.max_frames, o.heading_alignment);
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.error = r.error;
   out.device_bytes = std::move(r.device_bytes);

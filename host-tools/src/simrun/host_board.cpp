@@ -70,7 +70,7 @@ class CaptureLink final : public hal::HostLink {
 
 template <class S>
 HostBoardRun run(const std::vector<uint8_t>& sensor_bytes, const std::vector<uint8_t>& host_bytes,
-                 uint32_t max_frames) {
+                 uint32_t max_frames, bool heading_alignment) {
   HostBoardRun out;
   VirtualClock clock;
   StreamPort port(&clock, sensor_bytes);
@@ -84,7 +84,9 @@ HostBoardRun run(const std::vector<uint8_t>& sensor_bytes, const std::vector<uin
   ports.sensors = source.get();
   ports.link = &link;
   ports.losses = source.get();
-  if (loop->configure(boards::kSuit, boards::board_loop_config("host"), ports) != Status::kOk) {
+  firmware::LoopConfig config = boards::board_loop_config("host");
+  config.heading_alignment = heading_alignment;
+  if (loop->configure(boards::kSuit, config, ports) != Status::kOk) {
     out.error = "the device loop rejected the suit or its settings";
     return out;
   }
@@ -104,9 +106,11 @@ HostBoardRun run(const std::vector<uint8_t>& sensor_bytes, const std::vector<uin
 }  // namespace
 
 HostBoardRun run_host_board(HostScalar scalar, const std::vector<uint8_t>& sensor_bytes,
-                            const std::vector<uint8_t>& host_bytes, uint32_t max_frames) {
-  return scalar == HostScalar::kFloat ? run<float>(sensor_bytes, host_bytes, max_frames)
-                                      : run<Fixed32>(sensor_bytes, host_bytes, max_frames);
+                            const std::vector<uint8_t>& host_bytes, uint32_t max_frames,
+                            bool heading_alignment) {
+  return scalar == HostScalar::kFloat
+             ? run<float>(sensor_bytes, host_bytes, max_frames, heading_alignment)
+             : run<Fixed32>(sensor_bytes, host_bytes, max_frames, false);  // not in Q7.24
 }
 
 }  // namespace suitkf::simrun

@@ -36,6 +36,10 @@ class Estimation {
     settings_.rate_hz = config.rate_hz;
     constraint_settings_ = config.constraints;
     use_constraints_ = config.use_constraints;
+    // Not in fixed point: its variances are below Q7.24's resolution (heading_alignment.hpp).
+    heading_on_ = config.heading_alignment && !kIsFixedPoint<S>;
+    heading_settings_ = config.heading;
+    heading_settings_.rate_hz = config.rate_hz;
     for (int i = 0; i < suit.count; ++i) {
       uncertainty_[i] = settings_.measurement_uncertainty;
       weight_[i] = constraint_settings_.weight;
@@ -53,6 +57,9 @@ class Estimation {
     const Status st =
         filter_.configure(&model_, settings_, use_constraints_ ? &constraints_ : nullptr);
     if (st != Status::kOk) return st;
+    // The mountings may have changed: the hinges are observed in the new segment frames.
+    if (heading_on_ && heading_.configure(model_, heading_settings_) != Status::kOk)
+      return Status::kBadArgument;
     for (int i = 0; i < model_.count; ++i) {
       filter_.set_measurement_uncertainty(i, S(uncertainty_[i]));
       if (use_constraints_) apply_weight(i);
@@ -60,7 +67,16 @@ class Estimation {
     return Status::kOk;
   }
 
-  void step(const FrameInput<S, N>& input) { filter_.step(input); }
+  void step(const FrameInput<S, N>& input) {
+    if (!heading_on_) {
+      filter_.step(input);
+      return;
+    }
+    corrected_ = input;
+    heading_.step(&corrected_);
+    filter_.step(corrected_);
+  }
+  const HeadingAlignment<S, N>& heading() const { return heading_; }
 
   // Per-segment knobs; `segment` is an index below count() (the command handler resolves "all").
   Status set_uncertainty(int segment, float value) {
@@ -250,6 +266,10 @@ class Estimation {
   float uncertainty_[N] = {};
   float weight_[N] = {};
   bool axes_measured_[N] = {};  // the joint's axes set on the wearer (table_two_axis_dof)
+  bool heading_on_ = false;
+  HeadingSettings heading_settings_;
+  HeadingAlignment<S, N> heading_;
+  FrameInput<S, N> corrected_;  // this frame's samples, their headings corrected
   PoseAverage<N> average_;
   const float (*calibration_reference_)[4] = nullptr;
   // The last solved pose: its reference, the segments it solved, the facing they are turned to.

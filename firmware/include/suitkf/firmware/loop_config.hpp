@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "suitkf/estimator/heading_alignment.hpp"
 #include "suitkf/estimator/joint_constraints.hpp"
 #include "suitkf/estimator/skeleton_filter.hpp"
 #include "suitkf/hal/clock.hpp"
@@ -36,6 +37,10 @@ struct LoopConfig {
   FilterSettings filter;           // filter.rate_hz is overwritten with rate_hz
   ConstraintSettings constraints;  // every joint's; a command may change one joint's weight
   bool use_constraints = true;
+  // Each sensor's heading error estimated through the hinges (estimator/heading_alignment.hpp):
+  // an experiment, off on the boards until the device bench proves it (docs/results.md).
+  bool heading_alignment = false;
+  HeadingSettings heading;
   BoardIdentity board;
 };
 
