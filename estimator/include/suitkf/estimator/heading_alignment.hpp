@@ -65,7 +65,17 @@ class HeadingAlignment {
       Hinge& h = hinges_[hinge_count_++];
       h.parent = seg.parent;
       h.child = i;
-      h.axis = Vec3<S>(S(seg.joint.axes[0][0]), S(seg.joint.axes[0][1]), S(seg.joint.axes[0][2]));
+      const Vec3<S> axis(S(seg.joint.axes[0][0]), S(seg.joint.axes[0][1]), S(seg.joint.axes[0][2]));
+      // R_world_segment n = R_world_sensor (R_sensor_segment n): the axis in each sensor's frame.
+      h.axis_parent_sensor = rotate(mount_[seg.parent], axis);
+      h.axis_child_sensor = rotate(mount_[i], axis);
+    }
+    sensor_count_ = 0;
+    for (int i = 0; i < count_; ++i) {
+      bool in_hinge = false;
+      for (int k = 0; k < hinge_count_; ++k)
+        in_hinge = in_hinge || hinges_[k].parent == i || hinges_[k].child == i;
+      if (in_hinge) sensors_[sensor_count_++] = i;
     }
     process_ = S(s.walk_rad_per_sqrt_s * s.walk_rad_per_sqrt_s / s.rate_hz);
     hinge_variance_ = S(s.hinge_sd_rad * s.hinge_sd_rad);
@@ -78,13 +88,10 @@ class HeadingAlignment {
   // One frame: every sample turned by its sensor's correction, then each hinge observed on the
   // turned samples and the corrections updated (they act from the next frame on).
   void step(FrameInput<S, N>* in) {
-    for (int i = 0; i < count_; ++i) {
-      corrected_[i] = false;
+    for (int k = 0; k < sensor_count_; ++k) {
+      const int i = sensors_[k];
       variance_[i] += process_;
-    }
-    for (int k = 0; k < hinge_count_; ++k) {
-      correct(&in->sensors[hinges_[k].parent], hinges_[k].parent);
-      correct(&in->sensors[hinges_[k].child], hinges_[k].child);
+      correct(&in->sensors[i], i);
     }
     for (int k = 0; k < hinge_count_; ++k) observe(hinges_[k], *in);
   }
@@ -98,13 +105,23 @@ class HeadingAlignment {
  private:
   struct Hinge {
     int parent = 0, child = 0;
-    Vec3<S> axis = Vec3<S>::UnitX();  // in the parent's frame at rest, and so in the child's
+    // The axis (the same in the parent's and the child's segment frame at rest) in each sensor's.
+    Vec3<S> axis_parent_sensor = Vec3<S>::UnitX();
+    Vec3<S> axis_child_sensor = Vec3<S>::UnitX();
   };
 
-  // q_world_sensor <- R_Y(psi) q_world_sensor, once per frame however many hinges share it.
+  // The horizontal components (x, z) of R(q) v: v + w t + u x t, t = 2 u x v, u = (x, y, z).
+  static void horizontal(const Quat<S>& q, const Vec3<S>& v, S* x, S* z) {
+    const S tx = S(2) * (q[2] * v[2] - q[3] * v[1]);
+    const S ty = S(2) * (q[3] * v[0] - q[1] * v[2]);
+    const S tz = S(2) * (q[1] * v[1] - q[2] * v[0]);
+    *x = v[0] + q[0] * tx + (q[2] * tz - q[3] * ty);
+    *z = v[2] + q[0] * tz + (q[1] * ty - q[2] * tx);
+  }
+
+  // q_world_sensor <- R_Y(psi) q_world_sensor.
   void correct(SensorSample<S>* sample, int i) {
-    if (corrected_[i] || !(sample->flags & kHasOrientation)) return;
-    corrected_[i] = true;
+    if (!(sample->flags & kHasOrientation)) return;
     const Quat<S> q = sample->q_world_sensor;
     const S c = turn_c_[i], s = turn_s_[i];
     // (c, 0, s, 0) (w, x, y, z)
@@ -116,37 +133,40 @@ class HeadingAlignment {
     const SensorSample<S>& sp = in.sensors[h.parent];
     const SensorSample<S>& sc = in.sensors[h.child];
     if (!(sp.flags & kHasOrientation) || !(sc.flags & kHasOrientation)) return;
-    const Vec3<S> ap = rotate(multiply(sp.q_world_sensor, mount_[h.parent]), h.axis);
-    const Vec3<S> ac = rotate(multiply(sc.q_world_sensor, mount_[h.child]), h.axis);
-    // The angle about +Y that turns ac's horizontal part onto ap's: sine from the cross product,
-    // the side from the dot (beyond 90 deg the sine saturates, so that a flipped sensor is turned
-    // back rather than held at 180).
-    const S cross = ac[2] * ap[0] - ac[0] * ap[2];
-    const S dot = ac[0] * ap[0] + ac[2] * ap[2];
-    const S w2 = (ac[0] * ac[0] + ac[2] * ac[2]) * (ap[0] * ap[0] + ap[2] * ap[2]);
+    S px, pz, cx, cz;
+    horizontal(sp.q_world_sensor, h.axis_parent_sensor, &px, &pz);
+    horizontal(sc.q_world_sensor, h.axis_child_sensor, &cx, &cz);
+    // The angle about +Y that turns the child's horizontal part onto the parent's: sine from the
+    // cross product, the side from the dot (beyond 90 deg the sine saturates, so that a flipped
+    // sensor is turned back rather than held at 180).
+    const S cross = cz * px - cx * pz;
+    const S dot = cx * px + cz * pz;
+    const S w2 = (cx * cx + cz * cz) * (px * px + pz * pz);
     if (!(w2 > min_horizontal2_)) return;
-    const S w = math::sqrt(w2);
-    S delta = cross / w;
+    const S inv_w = S(1) / math::sqrt(w2);
+    S delta = cross * inv_w;
     if (dot < S(0)) delta = delta < S(0) ? S(-1) : S(1);
     // The measurement 0 = delta(psi), with d delta / d psi_parent = +1, / d psi_child = -1.
     S& pp = variance_[h.parent];
     S& pc = variance_[h.child];
-    const S total = pp + pc + hinge_variance_ / w;
-    turn(h.parent, -pp * delta / total);
-    turn(h.child, pc * delta / total);
-    pp -= pp * pp / total;
-    pc -= pc * pc / total;
+    const S inv_total = S(1) / (pp + pc + hinge_variance_ * inv_w);
+    const S gain_p = pp * inv_total, gain_c = pc * inv_total;
+    turn(h.parent, -gain_p * delta);
+    turn(h.child, gain_c * delta);
+    pp -= pp * gain_p;
+    pc -= pc * gain_c;
   }
 
-  // psi += d, on the half-angle's cosine and sine (no trigonometry: d is small after the first
-  // frames; the first ones' error is taken up by the next).
+  // psi += d, on the half-angle's cosine and sine: no trigonometry (d is small after the first
+  // frames; the first ones' error is taken up by the next) and no square root (the norm, 1 +
+  // d^2/4 off unit, back by one Newton step of 1/sqrt, 1.5 - n^2 / 2).
   void turn(int i, S d) {
     const S half = d * S(0.5f);
     const S c = turn_c_[i], s = turn_s_[i];
     const S nc = c - s * half, ns = s + c * half;
-    const S inv = S(1) / math::sqrt(nc * nc + ns * ns);
-    turn_c_[i] = nc * inv;
-    turn_s_[i] = ns * inv;
+    const S k = S(1.5f) - S(0.5f) * (nc * nc + ns * ns);
+    turn_c_[i] = nc * k;
+    turn_s_[i] = ns * k;
   }
 
   int count_ = 0;
@@ -156,7 +176,8 @@ class HeadingAlignment {
   S turn_c_[N] = {};
   S turn_s_[N] = {};
   S variance_[N] = {};
-  bool corrected_[N] = {};
+  int sensors_[N] = {};  // the segments of a hinge, each once
+  int sensor_count_ = 0;
   S process_ = S(0);
   S hinge_variance_ = S(0);
   S min_horizontal2_ = S(0);

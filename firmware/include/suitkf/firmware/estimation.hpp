@@ -67,14 +67,11 @@ class Estimation {
     return Status::kOk;
   }
 
-  void step(const FrameInput<S, N>& input) {
-    if (!heading_on_) {
-      filter_.step(input);
-      return;
-    }
-    corrected_ = input;
-    heading_.step(&corrected_);
-    filter_.step(corrected_);
+  // One frame. With the heading alignment the samples' headings are corrected in place: the
+  // loop aligns fresh samples into `input` every frame.
+  void step(FrameInput<S, N>& input) {
+    if (heading_on_) heading_.step(&input);
+    filter_.step(input);
   }
   const HeadingAlignment<S, N>& heading() const { return heading_; }
 
@@ -269,7 +266,6 @@ class Estimation {
   bool heading_on_ = false;
   HeadingSettings heading_settings_;
   HeadingAlignment<S, N> heading_;
-  FrameInput<S, N> corrected_;  // this frame's samples, their headings corrected
   PoseAverage<N> average_;
   const float (*calibration_reference_)[4] = nullptr;
   // The last solved pose: its reference, the segments it solved, the facing they are turned to.
