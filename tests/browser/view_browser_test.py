@@ -223,9 +223,10 @@ def test_log(opts, expected, browser):
         # Speed: the clip time advances `speed` seconds per second of the page's playback clock
         # (wall time with each frame's step capped at 0.1 s, so that a stalled page does not
         # jump), read in one call with the clip time: a loaded machine changes neither. The
-        # clock follows the wall (performance.now()) wherever the page drew at 10 frames per
-        # second or more, the cap's rate; a window that wrapped round the clip's end is
-        # measured again.
+        # clock follows the wall (performance.now()) where the page drew at 20 frames per second
+        # or more on average: at fewer, the uneven frames of a loaded machine cross the cap
+        # (measured in CI beside the firmware bench: 14 frames per second, the clock at 0.70 s
+        # per s); a window that wrapped round the clip's end is measured again.
         rates, walls = {}, {}
         sample = ("const v = window.suitkfView, s = v.state();"
                   "return [s.time, s.clock, s.framesDrawn, performance.now() / 1000];")
@@ -247,7 +248,7 @@ def test_log(opts, expected, browser):
         check(abs(rates[1] - 1) < 0.05, f"1x plays {rates[1]:.3f} s of clip per s of its clock")
         check(abs(rates[2] / rates[1] - 2) < 0.1, f"2x is {rates[2] / rates[1]:.3f} times 1x")
         for speed, (clock_per_wall, frame_interval_s) in walls.items():
-            if frame_interval_s < 0.09:
+            if frame_interval_s < 0.05:
                 check(0.7 < clock_per_wall < 1.3,
                       f"at {speed}x the clock ran {clock_per_wall:.2f} s per s at "
                       f"{1 / frame_interval_s:.0f} frames per second")
