@@ -17,10 +17,10 @@
 
 #include "child_process.hpp"
 #include "suitkf/calibration/suit_calibration.hpp"
-#include "suitkf/linux/tcp/tcp_listener.hpp"
 #include "suitkf/log/known_topologies.hpp"
 #include "suitkf/simrun/clip_input.hpp"
 #include "suitkf/simrun/functional_calibration.hpp"
+#include "suitkf/simrun/linux_board.hpp"
 #include "suitkf/simrun/sensor_feed.hpp"
 #include "suitkf/simrun/sensor_protocol.hpp"
 #include "suitkf/simrun/suit_sensors.hpp"
@@ -38,12 +38,6 @@ constexpr double kWearerFacingRad = 2.0;
 std::string temp_dir() {
   std::string t = ::testing::TempDir() + "device_calibration_XXXXXX";
   return mkdtemp(&t[0]) != nullptr ? t : ::testing::TempDir();
-}
-
-uint16_t free_port() {
-  linux_tcp::TcpListener probe;
-  if (probe.listen("127.0.0.1", 0) != hal::IoStatus::kOk) return 0;
-  return probe.port();
 }
 
 struct Wearer {
@@ -109,7 +103,7 @@ Take run_take(const Wearer& wearer, const std::vector<std::string>& extra) {
       },
       feed_options);
   const std::string dir = temp_dir();
-  const std::string port = std::to_string(free_port());
+  const std::string port = std::to_string(simrun::free_loopback_port());
   take.record_path = dir + "/wearer.cal";
   take.board_record_path = dir + "/board.cal";
   ChildProcess board, calibrate;

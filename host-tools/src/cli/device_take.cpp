@@ -204,6 +204,28 @@ bool reports_calibration(const protocol::DeviceHello& h) {
   return h.firmware_major > 0 || h.firmware_minor >= 4;
 }
 
+enum class Report { kNone, kOk, kBad };
+
+// Reads the link until a whole calibration report newer than the `before`-th arrives (or
+// kReportTimeoutS passes), and decodes it for the suit: kNone when none came, kBad with the
+// reason in *error when it does not decode.
+Report await_report(logger::LinkSession& link, uint32_t before, const firmware::SuitConfig& suit,
+                    std::vector<uint8_t>* bytes, firmware::CalibrationRecord* record,
+                    std::string* error) {
+  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(kReportTimeoutS));
+  while (link.calibration().records() == before && Clock::now() < end)
+    if (link.poll(20) != hal::IoStatus::kOk) break;
+  const protocol::CalibrationReassembly& r = link.calibration();
+  if (r.records() == before || !r.complete()) return Report::kNone;
+  bytes->assign(r.record(), r.record() + r.record_size());
+  const firmware::RecordStatus st = firmware::decode_calibration(
+      protocol::ConstByteSpan(bytes->data(), bytes->size()), suit.topology_hash, record);
+  if (st == firmware::RecordStatus::kOk) return Report::kOk;
+  *error = std::string("the device's calibration report: ") + firmware::to_string(st);
+  return Report::kBad;
+}
+
 }  // namespace
 
 TakeResult run_device_take(logger::LinkSession& link, const firmware::SuitConfig& suit,
@@ -317,23 +339,10 @@ TakeResult run_device_take(logger::LinkSession& link, const firmware::SuitConfig
 
   // The record the device stored after the last command, from its report.
   if (reports_calibration(link.stats().hello)) {
-    const uint32_t before = link.calibration().records();
-    const Clock::time_point end =
-        Clock::now() +
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kReportTimeoutS));
-    while (link.calibration().records() == before && Clock::now() < end) {
-      if (link.poll(20) != hal::IoStatus::kOk) break;
-    }
-    if (link.calibration().records() > before && link.calibration().complete()) {
-      const protocol::CalibrationReassembly& r = link.calibration();
-      out.record_bytes.assign(r.record(), r.record() + r.record_size());
-      const firmware::RecordStatus st = firmware::decode_calibration(
-          protocol::ConstByteSpan(out.record_bytes.data(), out.record_bytes.size()),
-          suit.topology_hash, &out.record);
-      out.has_record = st == firmware::RecordStatus::kOk;
-      if (!out.has_record)
-        return refuse(std::string("the device's calibration report: ") + firmware::to_string(st));
-    }
+    const Report got = await_report(link, link.calibration().records(), suit, &out.record_bytes,
+                                    &out.record, &error);
+    if (got == Report::kBad) return refuse(error);
+    out.has_record = got == Report::kOk;
   }
   std::string finish_error;
   finish(link, s, &finish_error);
@@ -377,24 +386,13 @@ UploadResult upload_calibration(logger::LinkSession& link, const firmware::SuitC
   // A stream's first chunks report the calibration it runs on.
   const uint32_t before = link.calibration().records();
   if (!command(link, plain(CommandCode::kStart), kAckTimeoutMs, &out.error)) return out;
-  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                   std::chrono::duration<double>(kReportTimeoutS));
-  while (link.calibration().records() == before && Clock::now() < end)
-    if (link.poll(20) != hal::IoStatus::kOk) break;
+  firmware::CalibrationRecord held;
+  std::vector<uint8_t> bytes;
+  const Report got = await_report(link, before, suit, &bytes, &held, &out.error);
   std::string stop_error;
   command(link, plain(CommandCode::kStop), kAckTimeoutMs, &stop_error);
-  if (link.calibration().records() == before || !link.calibration().complete()) {
-    out.error = "the device reported no calibration within 3 s of Start";
-    return out;
-  }
-  firmware::CalibrationRecord held;
-  const protocol::CalibrationReassembly& r = link.calibration();
-  const firmware::RecordStatus st = firmware::decode_calibration(
-      protocol::ConstByteSpan(r.record(), r.record_size()), suit.topology_hash, &held);
-  if (st != firmware::RecordStatus::kOk) {
-    out.error = std::string("the device's calibration report: ") + firmware::to_string(st);
-    return out;
-  }
+  if (got == Report::kNone) out.error = "the device reported no calibration within 3 s of Start";
+  if (got != Report::kOk) return out;
   for (int i = 0; i < suit.count; ++i) {
     if (std::memcmp(held.mounting[i], record.mounting[i], sizeof held.mounting[i]) != 0 ||
         std::memcmp(held.axes[i], record.axes[i], sizeof held.axes[i]) != 0) {
