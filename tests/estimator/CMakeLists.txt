@@ -1,5 +1,6 @@
 # estimator tests
 suitkf_add_test(rotation_model_test SOURCES rotation_model_test.cpp LIBS suitkf::estimator LABELS unit)
+suitkf_add_test(scalar_math_test SOURCES scalar_math_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(scalar_update_test SOURCES scalar_update_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(rotation_filter_test SOURCES rotation_filter_test.cpp LIBS suitkf::estimator LABELS unit)
 suitkf_add_test(parent_reference_test SOURCES parent_reference_test.cpp LIBS suitkf::estimator LABELS unit)

@@ -112,6 +112,27 @@ TEST(HeadingAlignment, RemovesAConstantHeadingDifferenceAcrossAFlexingHinge) {
   EXPECT_NEAR(residual_deg(rf, error, 30), residual_deg(r, error, 30), 0.1);
 }
 
+// A functional calibration measures the knee's axis after the start (Estimation::set_joint_axis):
+// the hinge is observed about the measured axis from then on, the corrections carried over.
+TEST(HeadingAlignment, AMeasuredAxisReachesTheHingeAndKeepsTheCorrections) {
+  Leg leg;
+  const float table_axis[3] = {0.8f, 0.0f, 0.6f};  // a table 37 deg off the knee's real X
+  for (int k = 0; k < 3; ++k) leg.model.segments[2].joint.axes[0][k] = table_axis[k];
+  auto error = [](int i, double) { return i == 1 ? 20 * kDeg : -15 * kDeg; };
+  std::mt19937_64 rng(4);
+  Alignment<double> r;
+  ASSERT_EQ(r.heading.configure(leg.model, HeadingSettings{}), Status::kOk);
+  run(&r, leg, 0, 500, false, 2.0, error, &rng);
+  const double before[3] = {r.correction(0), r.correction(1), r.correction(2)};
+  const double variance = r.heading.variance(2);
+  for (int k = 0; k < 3; ++k) leg.model.segments[2].joint.axes[0][k] = k == 0 ? 1.0f : 0.0f;
+  r.heading.set_axes(leg.model);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(r.correction(i), before[i]);
+  EXPECT_EQ(r.heading.variance(2), variance);
+  run(&r, leg, 500, 3000, false, 2.0, error, &rng);
+  EXPECT_LT(std::abs(residual_deg(r, error, 35)), 1.0);
+}
+
 // A leg standing still with no heading error: noise alone moves the corrections by little.
 TEST(HeadingAlignment, AStillJointWithoutAnErrorIsLeftWhereItIs) {
   const Leg leg;

@@ -258,7 +258,7 @@ int run_bench_firmware(int argc, char** argv) {
       {"mps2-an386",
        "Cortex-M4F",
        "float",
-       "ours: gyro, joint constraints",
+       "ours: gyro, constraints, heading",
        "mps2-an386",
        mcu + "/bench-cortex-m4f/suitkf-bench-float.elf",
        {}},
@@ -283,6 +283,14 @@ int run_bench_firmware(int argc, char** argv) {
        "mps2-an386",
        mcu + "/bench-cortex-m4f/suitkf-bench-float.elf",
        {"quat-only", "no-constraints"}},
+      // What the heading alignment (on on the float boards) costs: the same loop without it.
+      {"mps2-an386_no_heading",
+       "Cortex-M4F",
+       "float",
+       "ours: gyro, constraints, no heading",
+       "mps2-an386",
+       mcu + "/bench-cortex-m4f/suitkf-bench-float.elf",
+       {"no-heading"}},
       // The goal's "with constraints" without the gyro updates.
       {"mps2-an386_quat_constraints",
        "Cortex-M4F",
@@ -293,7 +301,7 @@ int run_bench_firmware(int argc, char** argv) {
        {"quat-only"}},
   };
   // Indices of the builds the goals and ratios name.
-  constexpr size_t kGyroConstraints = 0, kFixedM3 = 1, kDense = 2, kQuatConstraints = 4;
+  constexpr size_t kGyroConstraints = 0, kFixedM3 = 1, kDense = 2, kQuatConstraints = 5;
   for (Build& b : builds) {
     if (!count_run(b, "step", warmup, frames, blob, work, &b.step, &error) ||
         !count_run(b, "empty", warmup, frames, blob, work, &b.empty, &error)) {

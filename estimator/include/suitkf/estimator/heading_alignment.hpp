@@ -40,6 +40,11 @@ struct HeadingSettings {
   // near the vertical to show a heading (a knee of a leg lifted sideways).
   float min_horizontal = 0.1f;
   float rate_hz = 100.0f;
+  // Frames between two observations of one hinge. The hinges take turns, a frame observing every
+  // observe_every-th of them: a heading error moves over seconds (the walk above, a disturbance's
+  // ramp), and the device's frame budget holds the cost of one frame (M4F: 552 instructions for
+  // the suit's four hinges in one frame, suitkf bench firmware).
+  int observe_every = 2;
 };
 
 template <class S, int N = kMaxSegments>
@@ -48,8 +53,11 @@ class HeadingAlignment {
   // Every hinge whose segment and parent carry a sensor, with the model's mountings and axes
   // (call again after a calibration changes them); every correction back to none.
   Status configure(const BodyModel<N>& model, const HeadingSettings& s) {
-    if (!(s.rate_hz > 0.0f) || !(s.hinge_sd_rad > 0.0f) || s.walk_rad_per_sqrt_s < 0.0f)
+    if (!(s.rate_hz > 0.0f) || !(s.hinge_sd_rad > 0.0f) || s.walk_rad_per_sqrt_s < 0.0f ||
+        s.observe_every < 1 || s.observe_every > N)
       return Status::kBadArgument;
+    observe_every_ = s.observe_every;
+    phase_ = 0;
     count_ = model.count;
     hinge_count_ = 0;
     for (int i = 0; i < count_; ++i) {
@@ -65,11 +73,8 @@ class HeadingAlignment {
       Hinge& h = hinges_[hinge_count_++];
       h.parent = seg.parent;
       h.child = i;
-      const Vec3<S> axis(S(seg.joint.axes[0][0]), S(seg.joint.axes[0][1]), S(seg.joint.axes[0][2]));
-      // R_world_segment n = R_world_sensor (R_sensor_segment n): the axis in each sensor's frame.
-      h.axis_parent_sensor = rotate(mount_[seg.parent], axis);
-      h.axis_child_sensor = rotate(mount_[i], axis);
     }
+    set_axes(model);
     sensor_count_ = 0;
     for (int i = 0; i < count_; ++i) {
       bool in_hinge = false;
@@ -83,17 +88,32 @@ class HeadingAlignment {
     return Status::kOk;
   }
 
+  // The hinges' axes from the model again (a functional calibration measured them), the
+  // corrections and their variances kept: no frame is lost to it.
+  void set_axes(const BodyModel<N>& model) {
+    for (int k = 0; k < hinge_count_; ++k) {
+      Hinge& h = hinges_[k];
+      const float* n = model.segments[h.child].joint.axes[0];
+      const Vec3<S> axis = Vec3<S>(S(n[0]), S(n[1]), S(n[2]));
+      // R_world_segment n = R_world_sensor (R_sensor_segment n): the axis in each sensor's frame.
+      h.axis_parent_sensor = rotate(mount_[h.parent], axis);
+      h.axis_child_sensor = rotate(mount_[h.child], axis);
+    }
+  }
+
   int hinges() const { return hinge_count_; }
 
-  // One frame: every sample turned by its sensor's correction, then each hinge observed on the
-  // turned samples and the corrections updated (they act from the next frame on).
+  // One frame: every sample turned by its sensor's correction, then this frame's share of the
+  // hinges observed on the turned samples and the corrections updated (they act from the next
+  // frame on).
   void step(FrameInput<S, N>* in) {
     for (int k = 0; k < sensor_count_; ++k) {
       const int i = sensors_[k];
       variance_[i] += process_;
       correct(&in->sensors[i], i);
     }
-    for (int k = 0; k < hinge_count_; ++k) observe(hinges_[k], *in);
+    for (int k = phase_; k < hinge_count_; k += observe_every_) observe(hinges_[k], *in);
+    phase_ = phase_ + 1 < observe_every_ ? phase_ + 1 : 0;
   }
 
   // The correction applied to segment i's sensor, R_Y(psi) as the cosine and sine of psi / 2
@@ -178,6 +198,8 @@ class HeadingAlignment {
   S variance_[N] = {};
   int sensors_[N] = {};  // the segments of a hinge, each once
   int sensor_count_ = 0;
+  int observe_every_ = 1;
+  int phase_ = 0;  // the first hinge observed in this frame
   S process_ = S(0);
   S hinge_variance_ = S(0);
   S min_horizontal2_ = S(0);

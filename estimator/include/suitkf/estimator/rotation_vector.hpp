@@ -30,14 +30,6 @@ struct RotationVector {
 };
 
 namespace detail {
-template <class S>
-S atan2_generic(S y, S x) {
-  using std::atan2;
-  return atan2(y, x);
-}
-}  // namespace detail
-
-namespace detail {
 // The terms both functions below share, from one evaluation: the quaternion taken with qw >= 0,
 // h (w = h v) and, with the Jacobian, c and r2 = |q|^2.
 template <class S>
@@ -74,7 +66,7 @@ EIGEN_ALWAYS_INLINE RotationVectorTerms<S> rotation_vector_terms(const Quat<S>& 
     if constexpr (kWithJacobian) t.c = -k43 * iw3 + k85 * n2 * iw5;
   } else {
     const S n = math::sqrt(n2);
-    const S angle = detail::atan2_generic(n, qw);
+    const S angle = math::atan2_first_quadrant(n, qw);  // n, qw >= 0
     t.h = kTwo * angle / n;
     if constexpr (kWithJacobian) t.c = kTwo * (qw * n / (n2 + qw * qw) - angle) / (n2 * n);
   }

@@ -106,6 +106,7 @@ class Estimation {
     }
     model_.segments[segment].joint = joint;
     axes_measured_[segment] = true;
+    if (heading_on_) heading_.set_axes(model_);
     if (use_constraints_) {
       constraints_.axes[segment] = joint_axes<S>(joint);
       apply_weight(segment);  // a two-axis joint's DOF row may act now

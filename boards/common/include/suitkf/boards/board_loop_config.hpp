@@ -16,6 +16,9 @@ inline firmware::LoopConfig board_loop_config(const char* board_name, uint16_t b
   c.diagnostics_every_frames = 100;
   c.run_without_host = false;
   c.use_constraints = true;
+  // Each sensor's heading error through the hinges (heading_alignment.hpp; fixed point leaves
+  // it off, estimation.hpp).
+  c.heading_alignment = true;
   c.filter = worn_suit_filter_settings(kSuitSensorNoiseDeg, kSuitRateHz);
   c.constraints = worn_suit_constraint_settings();
   c.board.name = board_name;
