@@ -1,6 +1,7 @@
 #include "suitkf/simrun/clip_input.hpp"
 
 #include "suitkf/calibration/wearer_facing.hpp"
+#include "suitkf/estimator/topologies/suit23.hpp"
 
 namespace suitkf::simrun {
 
@@ -49,11 +50,23 @@ int prepend_calibration_pose(ClipInput* input, double hold_s, double turn_s) {
   const int hold = static_cast<int>(hold_s * input->board_rate_hz + 0.5);
   const int turn = static_cast<int>(turn_s * input->board_rate_hz + 0.5);
   OrientationSeq prefix(hold, rest);
+  // The wearer turns each joint, not each segment in the world: the joints' rotations (each
+  // segment's relative to its parent) are interpolated and composed down the suit's chain, so
+  // that a knee or an elbow stays a hinge on the way (a world-space slerp per segment turns the
+  // forearm off the elbow's axis while the arm comes down).
+  const auto local = [](const std::vector<Eigen::Quaterniond>& world, size_t s) {
+    const int parent = topologies::kSuit23[s].parent;
+    return parent == kNoParent ? world[s] : world[size_t(parent)].conjugate() * world[s];
+  };
   for (int f = 1; f <= turn; ++f) {
     const double u = double(f) / double(turn + 1);
     const double smooth = u * u * (3.0 - 2.0 * u);
     std::vector<Eigen::Quaterniond> frame(first.size());
-    for (size_t s = 0; s < first.size(); ++s) frame[s] = rest[s].slerp(smooth, first[s]);
+    for (size_t s = 0; s < first.size(); ++s) {  // parents come before their children
+      const Eigen::Quaterniond joint = local(rest, s).slerp(smooth, local(first, s));
+      const int parent = topologies::kSuit23[s].parent;
+      frame[s] = (parent == kNoParent ? joint : frame[size_t(parent)] * joint).normalized();
+    }
     prefix.push_back(frame);
   }
   input->truth_board.insert(input->truth_board.begin(), prefix.begin(), prefix.end());

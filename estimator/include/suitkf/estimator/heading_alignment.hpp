@@ -101,6 +101,14 @@ class HeadingAlignment {
     }
   }
 
+  // Whether the hinge of child segment `segment` is observed (a joint whose constraint weight is
+  // 0 runs without its body model: a calibration take measures that model). Off, its sensors
+  // keep their corrections and the variances grow.
+  void set_observed(int segment, bool on) {
+    for (int k = 0; k < hinge_count_; ++k)
+      if (hinges_[k].child == segment) hinges_[k].observed = on;
+  }
+
   int hinges() const { return hinge_count_; }
 
   // One frame: every sample turned by its sensor's correction, then this frame's share of the
@@ -112,7 +120,8 @@ class HeadingAlignment {
       variance_[i] += process_;
       correct(&in->sensors[i], i);
     }
-    for (int k = phase_; k < hinge_count_; k += observe_every_) observe(hinges_[k], *in);
+    for (int k = phase_; k < hinge_count_; k += observe_every_)
+      if (hinges_[k].observed) observe(hinges_[k], *in);
     phase_ = phase_ + 1 < observe_every_ ? phase_ + 1 : 0;
   }
 
@@ -125,6 +134,7 @@ class HeadingAlignment {
  private:
   struct Hinge {
     int parent = 0, child = 0;
+    bool observed = true;
     // The axis (the same in the parent's and the child's segment frame at rest) in each sensor's.
     Vec3<S> axis_parent_sensor = Vec3<S>::UnitX();
     Vec3<S> axis_child_sensor = Vec3<S>::UnitX();

@@ -63,6 +63,7 @@ class Estimation {
     for (int i = 0; i < model_.count; ++i) {
       filter_.set_measurement_uncertainty(i, S(uncertainty_[i]));
       if (use_constraints_) apply_weight(i);
+      if (heading_on_) heading_.set_observed(i, weight_[i] > 0.0f);
     }
     return Status::kOk;
   }
@@ -85,6 +86,8 @@ class Estimation {
     if (segment < 0 || segment >= model_.count || !(value >= 0.0f)) return Status::kBadArgument;
     weight_[segment] = value;
     if (use_constraints_) apply_weight(segment);
+    // The heading alignment is a body-model constraint too: weight 0 holds it at that hinge.
+    if (heading_on_) heading_.set_observed(segment, value > 0.0f);
     return Status::kOk;
   }
 

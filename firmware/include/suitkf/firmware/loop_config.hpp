@@ -37,8 +37,9 @@ struct LoopConfig {
   FilterSettings filter;           // filter.rate_hz is overwritten with rate_hz
   ConstraintSettings constraints;  // every joint's; a command may change one joint's weight
   bool use_constraints = true;
-  // Each sensor's heading error estimated through the hinges (estimator/heading_alignment.hpp):
-  // an experiment, off on the boards until the device bench proves it (docs/results.md).
+  // Each sensor's heading error estimated through the hinges (estimator/heading_alignment.hpp;
+  // on on the boards, board_loop_config.hpp; float only). A joint at constraint weight 0 is not
+  // observed.
   bool heading_alignment = false;
   HeadingSettings heading;
   BoardIdentity board;
