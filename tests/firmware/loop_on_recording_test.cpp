@@ -27,7 +27,8 @@ TEST(LoopOnRecording, PoseFramesEqualTheFilterRunDirectlyOnTheSameSamples) {
   const std::vector<protocol::PoseFrame> poses = run_host_loop<float>(stream.bytes, kFrames);
   ASSERT_EQ(poses.size(), static_cast<size_t>(kFrames));
 
-  // The reference: the estimator alone, with the loop's suit, settings and constraints.
+  // The reference: the estimator alone, with the loop's suit, settings, constraints and heading
+  // alignment.
   io::SuitRecording rec;
   ASSERT_TRUE(io::load_suit_recording(kRecording, &rec, nullptr));
   io::apply_gyro_alignment(io::fit_gyro_alignment(rec), &rec);
@@ -42,6 +43,11 @@ TEST(LoopOnRecording, PoseFramesEqualTheFilterRunDirectlyOnTheSameSamples) {
   FilterSettings settings = config.filter;
   settings.rate_hz = config.rate_hz;
   ASSERT_EQ(filter.configure(&model, settings, &constraints), Status::kOk);
+  ASSERT_TRUE(config.heading_alignment);
+  static HeadingAlignment<float, N> heading;
+  HeadingSettings heading_settings = config.heading;
+  heading_settings.rate_hz = config.rate_hz;
+  ASSERT_EQ(heading.configure(model, heading_settings), Status::kOk);
   int mismatches = 0;
   for (int r = 0; r < kFrames; ++r) {
     FrameInput<float, N> in;
@@ -56,6 +62,7 @@ TEST(LoopOnRecording, PoseFramesEqualTheFilterRunDirectlyOnTheSameSamples) {
           Vec3<float>(float(x.gyr_rad_s[0]), float(x.gyr_rad_s[1]), float(x.gyr_rad_s[2]));
       o.flags = kHasOrientation | kHasRate;
     }
+    heading.step(&in);
     filter.step(in);
     const protocol::PoseFrame& p = poses[r];
     ASSERT_EQ(p.sequence, static_cast<uint32_t>(r));

@@ -7,7 +7,7 @@ if(TARGET suitkf::logger)
   target_sources(suitkf PRIVATE cmd_log.cpp)
   target_link_libraries(suitkf PRIVATE suitkf::logger suitkf::view_live)
   target_compile_definitions(suitkf PRIVATE SUITKF_HAVE_LOGGER)
-  target_sources(suitkf PRIVATE cmd_sim.cpp cmd_bench_logging.cpp cmd_bench_device.cpp
+  target_sources(suitkf PRIVATE cmd_sim.cpp cmd_bench_logging.cpp cmd_bench_device.cpp cmd_bench_heading.cpp
                                 cmd_calibrate_device.cpp device_take.cpp)
   target_link_libraries(suitkf PRIVATE suitkf::simrun suitkf::logbench)
   target_compile_definitions(suitkf PRIVATE SUITKF_HAVE_BENCH_LOGGING)

@@ -10,6 +10,7 @@ namespace suitkf::cli {
 int run_bench_accuracy(int argc, char** argv);  // cmd_bench_accuracy.cpp
 int run_bench_soak(int argc, char** argv);      // cmd_bench_soak.cpp
 int run_bench_device(int argc, char** argv);    // cmd_bench_device.cpp
+int run_bench_heading(int argc, char** argv);   // cmd_bench_heading.cpp
 
 int run_bench(int argc, char** argv) {
   if (argc >= 1 && std::strcmp(argv[0], "estimator") == 0)
@@ -22,6 +23,8 @@ int run_bench(int argc, char** argv) {
   if (argc >= 1 && std::strcmp(argv[0], "logging") == 0)
     return run_bench_logging(argc - 1, argv + 1);
   if (argc >= 1 && std::strcmp(argv[0], "device") == 0) return run_bench_device(argc - 1, argv + 1);
+  if (argc >= 1 && std::strcmp(argv[0], "heading") == 0)
+    return run_bench_heading(argc - 1, argv + 1);
 #endif
 #ifdef SUITKF_HAVE_SOAK
   if (argc >= 1 && std::strcmp(argv[0], "soak") == 0) return run_bench_soak(argc - 1, argv + 1);
@@ -35,7 +38,9 @@ int run_bench(int argc, char** argv) {
       "       suitkf bench soak [--hours H | --seconds S] [--rate HZ] [--seed N] [--json]\n"
       "       suitkf bench logging [--suits N] [--seconds S] [--rate HZ] [--json]\n"
       "       suitkf bench device [--json] [--boards B,B...] [--clips A.bvh,...] [--noise-deg D]\n"
-      "                           [--seed N] [--data DIR]\n",
+      "                           [--seed N] [--data DIR]\n"
+      "       suitkf bench heading [--json] [--clips A.bvh,...] [--board B] [--seconds S]\n"
+      "                            [--window-s W] [--seed N] [--orientation-only] [--data DIR]\n",
       stderr);
   return 2;
 }

@@ -282,7 +282,7 @@ int run_bench_firmware(int argc, char** argv) {
        "ours: quaternion only, no constraints",
        "mps2-an386",
        mcu + "/bench-cortex-m4f/suitkf-bench-float.elf",
-       {"quat-only", "no-constraints"}},
+       {"quat-only", "no-constraints", "no-heading"}},
       // What the heading alignment (on on the float boards) costs: the same loop without it.
       {"mps2-an386_no_heading",
        "Cortex-M4F",

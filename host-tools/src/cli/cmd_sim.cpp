@@ -61,6 +61,7 @@ constexpr const char* kSimUsage =
     "  --first-frame N    the first clip frame simulated (default 1: CMU frame 0 is a T-pose;\n"
     "                     SUIT.csv: the first row, default 0)\n"
     "  --frames N         SUIT.csv: the rows simulated (default: to the end)\n"
+    "  --loop-s S         CLIP: played forward and back until the motion lasts S seconds\n"
     "The firmware runs at the boards' rate (100 Hz): the clip is resampled to it and the output\n"
     "back to the clip's frames. OUT.bvh has the clip's skeleton and frame count.\n";
 
@@ -113,7 +114,7 @@ const char* const kOptions[] = {
     "--board",       "--protocol", "--transport", "--sensor-model", "--seed",
     "--report",      "--out",      "--log",       "--plot",         "--joints",
     "--elf",         "--qemu",     "--timeout-s", "--uncertainty",  "--weight",
-    "--first-frame", "--frames",   "--priority",  "--calibrate",    "--heading-alignment"};
+    "--first-frame", "--frames",   "--priority",  "--calibrate",    "--heading-alignment", "--loop-s"};
 
 bool parse(int argc, char** argv, Parsed* p, std::string* error) {
   for (int i = 0; i < argc; ++i) {
@@ -196,6 +197,10 @@ int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* 
   if (p.options.count("--first-frame")) {
     if (!to_number("--first-frame", option(p, "--first-frame"), 0, 1e9, &v, error)) return 2;
     o->first_frame = static_cast<int>(v);
+  }
+  if (p.options.count("--loop-s")) {
+    if (!to_number("--loop-s", option(p, "--loop-s"), 1, 86400, &v, error)) return 2;
+    o->loop_s = v;
   }
   if (p.options.count("--frames")) {
     if (!to_number("--frames", option(p, "--frames"), 3, 1e9, &v, error)) return 2;

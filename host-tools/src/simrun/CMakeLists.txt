@@ -16,7 +16,7 @@ add_library(suitkf_simrun STATIC
             sensor_protocol.cpp host_board.cpp board_runner.cpp link_log.cpp device_motion.cpp
             sim_figures.cpp simulation.cpp functional_calibration.cpp sim_report.cpp sim_plots.cpp subprocess.cpp
             sensor_feed.cpp linux_board.cpp recording_input.cpp recording_figures.cpp
-            device_bench.cpp)
+            device_bench.cpp heading_bench.cpp)
 add_library(suitkf::simrun ALIAS suitkf_simrun)
 target_include_directories(suitkf_simrun PUBLIC ${PROJECT_SOURCE_DIR}/host-tools/include
                                                 ${PROJECT_SOURCE_DIR}/boards/common/include)

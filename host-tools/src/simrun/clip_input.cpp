@@ -1,12 +1,32 @@
 #include "suitkf/simrun/clip_input.hpp"
 
+#include <cmath>
+
 #include "suitkf/calibration/wearer_facing.hpp"
 #include "suitkf/estimator/topologies/suit23.hpp"
 
 namespace suitkf::simrun {
 
+void loop_clip(bvh::Clip* clip, int first_frame, double seconds) {
+  const int n = clip->frame_count - first_frame;
+  const int want = static_cast<int>(std::ceil(seconds / clip->frame_time_s));
+  if (n < 2 || want <= n) return;
+  const size_t channels = static_cast<size_t>(clip->channel_count());
+  const int period = 2 * (n - 1);
+  std::vector<double> values(clip->values.begin(),
+                             clip->values.begin() + static_cast<long>(first_frame * channels));
+  values.reserve(static_cast<size_t>(first_frame + want) * channels);
+  for (int k = 0; k < want; ++k) {
+    const int m = k % period;
+    const double* frame = clip->frame(first_frame + (m < n ? m : period - m));
+    values.insert(values.end(), frame, frame + channels);
+  }
+  clip->values = std::move(values);
+  clip->frame_count = first_frame + want;
+}
+
 bool load_clip_input(const std::string& path, double board_rate_hz, int first_frame, ClipInput* out,
-                     std::string* error, bool align_hinges) {
+                     std::string* error, bool align_hinges, double loop_s) {
   bvh::ParseResult r = bvh::read_file(path);
   if (!r.ok()) {
     *error = path + ":" + std::to_string(r.error.line) + ": " + r.error.message;
@@ -23,6 +43,7 @@ bool load_clip_input(const std::string& path, double board_rate_hz, int first_fr
     *error = path + ": " + *error;
     return false;
   }
+  if (loop_s > 0) loop_clip(&in.clip, first_frame, loop_s);
   in.first_frame = first_frame;
   in.clip_rate_hz = 1.0 / in.clip.frame_time_s;
   in.board_rate_hz = board_rate_hz;

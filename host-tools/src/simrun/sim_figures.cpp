@@ -165,6 +165,24 @@ bool compute_figures(const bvh::Clip& truth, const bvh::Clip& raw, const bvh::Cl
   return true;
 }
 
+std::vector<std::vector<double>> joint_error_series_deg(const bvh::Clip& truth,
+                                                        const bvh::Clip& other,
+                                                        const sim::SuitRetarget& map,
+                                                        int first_frame) {
+  std::vector<std::vector<double>> out;
+  if (other.frame_count != truth.frame_count || other.joints.size() != truth.joints.size())
+    return out;
+  const size_t n = map.sensor_joints.size();
+  const metrics::QuatSeq t = sensed_angles(truth, map, first_frame);
+  const metrics::QuatSeq o = sensed_angles(other, map, first_frame);
+  out.assign(n, {});
+  for (size_t k = 0; k < t.size(); ++k) {
+    const double dot = std::fabs(t[k].dot(o[k]));  // unit quaternions: cos(angle / 2)
+    out[k % n].push_back(2.0 * std::acos(std::min(1.0, dot)) * kDeg);
+  }
+  return out;
+}
+
 std::vector<double> joint_angle_deg(const bvh::Clip& clip, const sim::SuitRetarget& map,
                                     const std::string& joint, int first_frame) {
   std::vector<double> out;

@@ -190,7 +190,7 @@ bool run_simulation(const SimOptions& o, SimResult* out, std::string* error) {
                           ? load_recording_input(o.input, out->board_rate_hz, o.first_frame,
                                                  o.frames, &out->input, error)
                           : load_clip_input(o.input, out->board_rate_hz, o.first_frame, &out->input,
-                                            error, !o.calibrate);
+                                            error, !o.calibrate, o.loop_s);
   if (!loaded) return false;
   if (o.calibrate && out->input.recording) {
     *error = "--calibrate needs a clip (a recording has no calibration pose marked)";

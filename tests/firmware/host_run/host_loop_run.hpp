@@ -21,7 +21,8 @@ namespace suitkf::firmware_test {
 template <class S>
 std::vector<protocol::PoseFrame> run_host_loop(
     const std::vector<uint8_t>& sensor_bytes, int frames,
-    const std::vector<protocol::Command>& before_start = {}, size_t chunk = 32) {
+    const std::vector<protocol::Command>& before_start = {}, size_t chunk = 32,
+    bool heading_alignment = true) {
   using namespace suitkf;
   fakes::FakeClock clock;
   fakes::FakeBytePort port(&clock, sensor_bytes, chunk);
@@ -34,7 +35,9 @@ std::vector<protocol::PoseFrame> run_host_loop(
   ports.link = &link;
   ports.losses = &source;
   std::vector<protocol::PoseFrame> out;
-  if (loop.configure(boards::kSuit, boards::board_loop_config("host"), ports) != Status::kOk) {
+  firmware::LoopConfig config = boards::board_loop_config("host");
+  config.heading_alignment = config.heading_alignment && heading_alignment;
+  if (loop.configure(boards::kSuit, config, ports) != Status::kOk) {
     return out;
   }
   for (const protocol::Command& c : before_start) link.inject_command(c);

@@ -39,6 +39,12 @@ struct HeadingSettings {
   // The product of the two directions' horizontal lengths below which the hinge's axis is too
   // near the vertical to show a heading (a knee of a leg lifted sideways).
   float min_horizontal = 0.1f;
+  // The fastest a correction turns (rad/s) once its hinge is acquired: twice a magnetic
+  // disturbance's 30 deg in its 1-s ramp (the simulator's model, sim/sensor_model.hpp). A heading
+  // error moves no faster, and a correction that jumps would be a jump of the sample, which the
+  // filter's gate rejects as an outlier. The acquisition (a hinge's first observation, on the
+  // frame the filter starts from) takes up the offset at once.
+  float max_turn_rad_per_s = 1.05f;
   float rate_hz = 100.0f;
   // Frames between two observations of one hinge. The hinges take turns, a frame observing every
   // observe_every-th of them: a heading error moves over seconds (the walk above, a disturbance's
@@ -54,8 +60,10 @@ class HeadingAlignment {
   // (call again after a calibration changes them); every correction back to none.
   Status configure(const BodyModel<N>& model, const HeadingSettings& s) {
     if (!(s.rate_hz > 0.0f) || !(s.hinge_sd_rad > 0.0f) || s.walk_rad_per_sqrt_s < 0.0f ||
-        s.observe_every < 1 || s.observe_every > N)
+        !(s.max_turn_rad_per_s > 0.0f) || s.observe_every < 1 || s.observe_every > N)
       return Status::kBadArgument;
+    // One observation of a hinge stands for observe_every frames of turning.
+    max_turn_ = S(s.max_turn_rad_per_s * static_cast<float>(s.observe_every) / s.rate_hz);
     observe_every_ = s.observe_every;
     phase_ = 0;
     count_ = model.count;
@@ -111,17 +119,22 @@ class HeadingAlignment {
 
   int hinges() const { return hinge_count_; }
 
-  // One frame: every sample turned by its sensor's correction, then this frame's share of the
-  // hinges observed on the turned samples and the corrections updated (they act from the next
-  // frame on).
+  // One frame: a hinge not yet acquired is observed on the samples as they come (after a
+  // configure the filter starts from this frame too, so the offset taken up is no jump to it);
+  // then every sample turned by its sensor's correction, and this frame's share of the hinges
+  // observed on the turned samples, the corrections updated (they act from the next frame on).
   void step(FrameInput<S, N>* in) {
+    for (int k = 0; k < hinge_count_; ++k) {
+      Hinge& h = hinges_[k];
+      if (!h.acquired && h.observed) h.acquired = observe(h, *in, false);
+    }
     for (int k = 0; k < sensor_count_; ++k) {
       const int i = sensors_[k];
       variance_[i] += process_;
       correct(&in->sensors[i], i);
     }
     for (int k = phase_; k < hinge_count_; k += observe_every_)
-      if (hinges_[k].observed) observe(hinges_[k], *in);
+      if (hinges_[k].observed && hinges_[k].acquired) observe(hinges_[k], *in, true);
     phase_ = phase_ + 1 < observe_every_ ? phase_ + 1 : 0;
   }
 
@@ -135,6 +148,7 @@ class HeadingAlignment {
   struct Hinge {
     int parent = 0, child = 0;
     bool observed = true;
+    bool acquired = false;  // observed once since the configure
     // The axis (the same in the parent's and the child's segment frame at rest) in each sensor's.
     Vec3<S> axis_parent_sensor = Vec3<S>::UnitX();
     Vec3<S> axis_child_sensor = Vec3<S>::UnitX();
@@ -159,10 +173,11 @@ class HeadingAlignment {
         Quat<S>(c * q[0] - s * q[2], c * q[1] + s * q[3], c * q[2] + s * q[0], c * q[3] - s * q[1]);
   }
 
-  void observe(const Hinge& h, const FrameInput<S, N>& in) {
+  // False when the hinge was not observable in this frame (a sample missing, its axis vertical).
+  bool observe(const Hinge& h, const FrameInput<S, N>& in, bool limit) {
     const SensorSample<S>& sp = in.sensors[h.parent];
     const SensorSample<S>& sc = in.sensors[h.child];
-    if (!(sp.flags & kHasOrientation) || !(sc.flags & kHasOrientation)) return;
+    if (!(sp.flags & kHasOrientation) || !(sc.flags & kHasOrientation)) return false;
     S px, pz, cx, cz;
     horizontal(sp.q_world_sensor, h.axis_parent_sensor, &px, &pz);
     horizontal(sc.q_world_sensor, h.axis_child_sensor, &cx, &cz);
@@ -172,7 +187,7 @@ class HeadingAlignment {
     const S cross = cz * px - cx * pz;
     const S dot = cx * px + cz * pz;
     const S w2 = (cx * cx + cz * cz) * (px * px + pz * pz);
-    if (!(w2 > min_horizontal2_)) return;
+    if (!(w2 > min_horizontal2_)) return false;
     const S inv_w = S(1) / math::sqrt(w2);
     S delta = cross * inv_w;
     if (dot < S(0)) delta = delta < S(0) ? S(-1) : S(1);
@@ -180,15 +195,25 @@ class HeadingAlignment {
     S& pp = variance_[h.parent];
     S& pc = variance_[h.child];
     const S inv_total = S(1) / (pp + pc + hinge_variance_ * inv_w);
-    const S gain_p = pp * inv_total, gain_c = pc * inv_total;
+    S gain_p = pp * inv_total, gain_c = pc * inv_total;
+    // Beyond the fastest turn both gains shrink by one factor: the variances fall by the share of
+    // the correction taken, so that the rest is still taken quickly in the next frames.
+    const S largest = math::abs((gain_p > gain_c ? gain_p : gain_c) * delta);
+    if (limit && largest > max_turn_) {
+      const S share = max_turn_ / largest;
+      gain_p *= share;
+      gain_c *= share;
+    }
     turn(h.parent, -gain_p * delta);
     turn(h.child, gain_c * delta);
     pp -= pp * gain_p;
     pc -= pc * gain_c;
+    return true;
   }
 
-  // psi += d, on the half-angle's cosine and sine: no trigonometry (d is small after the first
-  // frames; the first ones' error is taken up by the next) and no square root (the norm, 1 +
+  // psi += d, on the half-angle's cosine and sine: no trigonometry (once acquired d is at most
+  // max_turn_, 1.2 deg at the suit's rate; the acquisition's larger turn falls short by
+  // d - 2 atan(d / 2), which the next observations take up) and no square root (the norm, 1 +
   // d^2/4 off unit, back by one Newton step of 1/sqrt, 1.5 - n^2 / 2).
   void turn(int i, S d) {
     const S half = d * S(0.5f);
@@ -211,6 +236,7 @@ class HeadingAlignment {
   int observe_every_ = 1;
   int phase_ = 0;  // the first hinge observed in this frame
   S process_ = S(0);
+  S max_turn_ = S(0);  // rad per observation
   S hinge_variance_ = S(0);
   S min_horizontal2_ = S(0);
 };

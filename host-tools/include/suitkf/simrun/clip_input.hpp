@@ -35,14 +35,21 @@ struct ClipInput {
 // False with *error ("FILE:LINE: ..." for a malformed file) when the clip cannot be used.
 // align_hinges: sim::retarget_to_suit23's (false: the suit's frames are the clip's joints', no
 // knowledge of the clip's hinge axes).
+// loop_s > 0: the clip's frames from first_frame on played forward and back (loop_clip) until the
+// motion lasts loop_s seconds.
 bool load_clip_input(const std::string& path, double board_rate_hz, int first_frame, ClipInput* out,
-                     std::string* error, bool align_hinges = true);
+                     std::string* error, bool align_hinges = true, double loop_s = 0);
+
+// A long capture from a short clip: frames [first_frame, end) played forward, then backward, and
+// so on (each reversal repeats no frame and is continuous in pose), until the frames from
+// first_frame on last `seconds`; a clip already as long is left alone.
+void loop_clip(bvh::Clip* clip, int first_frame, double seconds);
 
 // The calibration the wearer does before the motion (suitkf sim --calibrate): `hold_s` standing
 // in the clip skeleton's rest pose (the CMU T-pose: every joint at rest) facing where the clip
 // starts (its first frame's pelvis heading, kept in wearer_facing_rad), then `turn_s` moving
-// smoothly (per segment, slerp with a smoothstep) into the clip's first pose. Prepends those
-// frames to truth_board and returns how many.
+// smoothly (per joint of the suit's chain, slerp with a smoothstep) into the clip's first pose.
+// Prepends those frames to truth_board and returns how many.
 int prepend_calibration_pose(ClipInput* input, double hold_s, double turn_s);
 
 }  // namespace suitkf::simrun

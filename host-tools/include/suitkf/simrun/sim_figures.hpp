@@ -48,6 +48,15 @@ bool compute_figures(const bvh::Clip& truth, const bvh::Clip& raw, const bvh::Cl
                      const sim::SuitRetarget& map, int first_frame, SimFigures* out,
                      std::string* error);
 
+// Per sensed joint (map.sensor_joints' order) and compared frame, the angle (deg) between the
+// joint's rotation in `other` and in `truth` (relative to its nearest sensed ancestor): what the
+// RMS figures are made of, for the windows of a long capture. Empty unless the two clips share
+// the skeleton and frame count.
+std::vector<std::vector<double>> joint_error_series_deg(const bvh::Clip& truth,
+                                                        const bvh::Clip& other,
+                                                        const sim::SuitRetarget& map,
+                                                        int first_frame);
+
 // Per compared frame, the joint angle of `joint` (degrees: the angle of its rotation relative to
 // its nearest sensed ancestor), for plots. Empty if the joint carries no sensor.
 std::vector<double> joint_angle_deg(const bvh::Clip& clip, const sim::SuitRetarget& map,

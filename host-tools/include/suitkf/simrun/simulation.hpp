@@ -30,6 +30,7 @@ struct SimOptions {
   int first_frame = 1;           // the CMU clips' frame 0 is a T-pose, not motion (clip_input.hpp)
                                  // a suit recording (SUIT.csv): its first row
   int frames = 0;                // a suit recording: its rows used (0: to the end)
+  double loop_s = 0;             // a clip: > 0 plays it forward and back this long (loop_clip)
   std::string log_path;          // required
   BoardRunOptions run;           // the image, QEMU, the work directory
   float uncertainty = -1;        // >= 0: SetUncertainty(all segments) after Start
