@@ -32,6 +32,7 @@ suitkf_add_test(leave_one_subject_out_test SOURCES leave_one_subject_out_test.cp
                 LIBS suitkf::evaluation LABELS unit)
 if(TARGET suitkf::simrun)
   suitkf_add_test(sim_host_test SOURCES sim_host_test.cpp LIBS suitkf::simrun LABELS unit)
+  suitkf_add_test(heading_bench_test SOURCES heading_bench_test.cpp LIBS suitkf::simrun LABELS unit)
   suitkf_add_test(sim_sensor_model_test SOURCES sim_sensor_model_test.cpp LIBS suitkf::simrun
                   LABELS unit)
   suitkf_add_test(device_bench_test SOURCES device_bench_test.cpp LIBS suitkf::simrun LABELS unit)
