@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
+
+#include "suitkf/estimator/fixed_point.hpp"
 
 namespace suitkf {
 namespace {
@@ -122,6 +126,63 @@ TEST(RotationModel, ConstantRateComposesAdditively) {
   for (int i = 0; i < 50; ++i) rotation_transition(Quat<double>(q), omega, 1.0, &q);
   const Quat<double> expected = multiply(q0, rotation_increment<double>(omega * 50));
   EXPECT_LT(angle_between_rad(q, expected), 1e-12);
+}
+
+}  // namespace
+}  // namespace suitkf
+
+namespace suitkf {
+namespace {
+
+struct ClosedForm {
+  double half_cos, s, d;
+};
+ClosedForm closed_form(double t) {
+  return {std::cos(t / 2), std::sin(t / 2) / t,
+          (t * std::cos(t / 2) / 2 - std::sin(t / 2)) / (t * t * t)};
+}
+
+// The series against the closed form where each build uses it: float below its switch (0.1 rad;
+// double's, 1e-3, is inside it), fixed point (the wide series) up to the model's 1 rad per step.
+TEST(RotationModel, TheSeriesMatchTheClosedFormWhereTheyAreUsed) {
+  double narrow = 0, wide = 0;
+  for (int i = 1; i <= 1000; ++i) {
+    const double t = kMaxRotationPerStepRad * i / 1000.0;
+    const ClosedForm c = closed_form(t);
+    const IncrementCoefficients<double> w = increment_series<double, true>(t * t);
+    wide = std::max({wide, std::abs(w.half_cos - c.half_cos), std::abs(w.s - c.s),
+                     std::abs(w.d - c.d)});
+    // From 0.02 rad: below it the closed form's own cancellation (d's) exceeds the truncation.
+    if (t >= 0.02 && t <= math::series_below_rad<float>()) {
+      const IncrementCoefficients<double> n = increment_series<double, false>(t * t);
+      narrow = std::max({narrow, std::abs(n.half_cos - c.half_cos) / c.half_cos,
+                         std::abs(n.s - c.s) / c.s, std::abs(n.d - c.d) / std::abs(c.d)});
+    }
+  }
+  RecordProperty("wide_max_abs", std::to_string(wide * 1e9) + "e-9");
+  EXPECT_LT(wide, 2e-8);    // a third of Q7.24's step
+  EXPECT_LT(narrow, 1e-10);  // float's: far below its 6e-8 relative step
+  // The closed form's d at 1 rad, against the old t^4 coefficient (1/53760) an error of 1.9e-5.
+  const ClosedForm one = closed_form(1.0);
+  const double d_at_one = increment_series<double, true>(1.0).d;
+  EXPECT_NEAR(d_at_one, one.d, 2e-8);
+}
+
+// Fixed point's coefficients (the wide series, always) against the closed form in double up to
+// 1 rad: within a few Q7.24 steps.
+TEST(RotationModel, FixedPointCoefficientsFollowTheClosedFormUpToOneRadian) {
+  double worst = 0;
+  for (int i = 1; i <= 100; ++i) {
+    const double t = kMaxRotationPerStepRad * i / 100.0;
+    const Vec3<Fixed32> omega(Fixed32(t * 0.6), Fixed32(t * 0.8), Fixed32(0.0));
+    const IncrementCoefficients<Fixed32> k = increment_coefficients(omega);
+    const double tt = std::sqrt(math::to_double(omega.squaredNorm()));
+    const ClosedForm c = closed_form(tt);
+    worst = std::max({worst, std::abs(math::to_double(k.half_cos) - c.half_cos),
+                      std::abs(math::to_double(k.s) - c.s), std::abs(math::to_double(k.d) - c.d)});
+  }
+  RecordProperty("worst_abs", std::to_string(worst * 1e6) + "e-6");
+  EXPECT_LT(worst, 1e-6);  // about 17 steps of 6e-8
 }
 
 }  // namespace

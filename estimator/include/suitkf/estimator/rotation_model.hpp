@@ -33,9 +33,14 @@ constexpr double kMaxRotationPerStepRad = 1.0;
 // The coefficient functions of w(Omega), with theta = |Omega|:
 //   s(theta) = sin(theta/2)/theta, so w = [cos(theta/2); s * Omega];
 //   d(theta) = (ds/dtheta)/theta = (theta cos(theta/2)/2 - sin(theta/2)) / theta^3.
-// Near zero both use their Taylor series (derived by expanding sin and cos; next terms are below
-// 1e-13 relative where used): s = 1/2 - t^2/48 + t^4/3840, d = -1/24 + t^2/960 - t^4/53760,
-// cos(t/2) = 1 - t^2/8 + t^4/384 - t^6/46080.
+// Near zero both use their Taylor series (sin(t/2)/t = sum (-1)^k t^2k / (2^(2k+1) (2k+1)!),
+// d term by term from it): s = 1/2 - t^2/48 + t^4/3840 - t^6/645120,
+// d = -1/24 + t^2/960 - t^4/107520 + t^6/23224320,
+// cos(t/2) = 1 - t^2/8 + t^4/384 - t^6/46080 + t^8/10321920. Float and double use them below
+// 0.1 and 1e-3 rad, where the terms up to t^4 (cos: t^6) leave below 1e-11 relative; fixed point
+// up to kMaxRotationPerStepRad, where the next terms bring the truncation at 1 rad from 1.6e-6
+// (s) to 5e-9, below Q7.24's step (tests/estimator/rotation_model_test.cpp, against the closed
+// form).
 // True where the series are used: below math::series_below_rad, and always in fixed point.
 template <class S>
 bool use_series(S theta_squared) {
@@ -54,21 +59,44 @@ struct IncrementCoefficients {
   S d;
 };
 
-template <class S>
-IncrementCoefficients<S> increment_coefficients(const Vec3<S>& omega) {
+// The series of the coefficients at theta^2 = t2; kWide adds the terms fixed point needs up to
+// 1 rad (above), in nested form: the highest coefficients alone (1/23224320) would be below
+// Q7.24's step, scaled by the first term's they are not.
+template <class S, bool kWide = kIsFixedPoint<S>>
+IncrementCoefficients<S> increment_series(S t2) {
   // constexpr: the coefficients are folded at compile time, never converted at run time (on the
   // FPU-less M3 a run-time double conversion would pull in soft-float code).
-  static constexpr S kC8 = S(1.0 / 8), kC384 = S(1.0 / 384), kC46080 = S(1.0 / 46080);
-  static constexpr S kS48 = S(1.0 / 48), kS3840 = S(1.0 / 3840);
-  static constexpr S kD24 = S(-1.0 / 24), kD960 = S(1.0 / 960), kD53760 = S(1.0 / 53760);
+  static constexpr S kC8 = S(1.0 / 8), kS48 = S(1.0 / 48);
+  static constexpr S kD24 = S(-1.0 / 24), kD960 = S(1.0 / 960);
+  static constexpr S kHalf = S(0.5), kOne = S(1);
+  const S t4 = t2 * t2;
+  IncrementCoefficients<S> k;
+  if constexpr (kWide) {
+    // cos: 1 - t^2/8 (1 - t^2/48 + t^4/5760 - t^6/1290240); s: 1/2 - t^2/48 (1 - t^2/80 +
+    // t^4/13440); d: -1/24 + t^2/960 (1 - t^2/112 + t^4/24192).
+    static constexpr S kC48 = S(1.0 / 48), kC5760 = S(1.0 / 5760), kC1290240 = S(1.0 / 1290240);
+    static constexpr S kS80 = S(1.0 / 80), kS13440 = S(1.0 / 13440);
+    static constexpr S kD112 = S(1.0 / 112), kD24192 = S(1.0 / 24192);
+    k.half_cos = kOne - t2 * kC8 * (kOne - t2 * kC48 + t4 * kC5760 - t4 * t2 * kC1290240);
+    k.s = kHalf - t2 * kS48 * (kOne - t2 * kS80 + t4 * kS13440);
+    k.d = kD24 + t2 * kD960 * (kOne - t2 * kD112 + t4 * kD24192);
+  } else {
+    static constexpr S kC384 = S(1.0 / 384), kC46080 = S(1.0 / 46080), kS3840 = S(1.0 / 3840);
+    static constexpr S kD107520 = S(1.0 / 107520);
+    k.half_cos = kOne - t2 * kC8 + t4 * kC384 - t4 * t2 * kC46080;
+    k.s = kHalf - t2 * kS48 + t4 * kS3840;
+    k.d = kD24 + t2 * kD960 - t4 * kD107520;
+  }
+  return k;
+}
+
+template <class S>
+IncrementCoefficients<S> increment_coefficients(const Vec3<S>& omega) {
   static constexpr S kHalf = S(0.5);
   const S t2 = omega.squaredNorm();
   IncrementCoefficients<S> k;
   if (use_series<S>(t2)) {
-    const S t4 = t2 * t2;
-    k.half_cos = S(1) - t2 * kC8 + t4 * kC384 - t4 * t2 * kC46080;
-    k.s = kHalf - t2 * kS48 + t4 * kS3840;
-    k.d = kD24 + t2 * kD960 - t4 * kD53760;
+    k = increment_series<S>(t2);
   } else {
     const S t = math::sqrt(t2);
     const S sh = math::sin(t * kHalf);
