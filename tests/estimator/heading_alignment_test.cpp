@@ -4,6 +4,8 @@
 // observable, so that is what is checked.
 #include "suitkf/estimator/heading_alignment.hpp"
 
+#include "suitkf/estimator/fixed_point.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -110,6 +112,13 @@ TEST(HeadingAlignment, RemovesAConstantHeadingDifferenceAcrossAFlexingHinge) {
   ASSERT_EQ(rf.heading.configure(leg.model, HeadingSettings{}), Status::kOk);
   run(&rf, leg, 0, 3000, false, 2.0, error, &rng_f);
   EXPECT_NEAR(residual_deg(rf, error, 30), residual_deg(r, error, 30), 0.1);
+  // So does fixed point (its variances held scaled, kVarianceScale).
+  std::mt19937_64 rng_x(1);
+  Alignment<Fixed32> rx;
+  ASSERT_EQ(rx.heading.configure(leg.model, HeadingSettings{}), Status::kOk);
+  run(&rx, leg, 0, 3000, false, 2.0, error, &rng_x);
+  EXPECT_NEAR(residual_deg(rx, error, 30), residual_deg(r, error, 30), 0.2);
+  EXPECT_NEAR(rx.heading.variance(2), r.heading.variance(2), 0.05 * r.heading.variance(2));
 }
 
 // A functional calibration measures the knee's axis after the start (Estimation::set_joint_axis):

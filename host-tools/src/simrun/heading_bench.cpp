@@ -64,7 +64,9 @@ bool simulate(const HeadingBenchOptions& o, const std::string& clip, const Board
   s.run.elf = default_image_path(o.build_dir, board);
   s.run.work_dir = o.work_dir;
   s.run.heading_alignment = alignment;
-  s.run.timeout_s = 3 * o.seconds + 120;  // QEMU paces the suit in real time
+  // QEMU runs the suit's loop about 8 times slower than its clock here (measured: 3 614 frames
+  // of the mps2-an386 image in 300 s).
+  s.run.timeout_s = 20 * o.seconds + 120;
   s.log_path = o.work_dir + "/heading-bench.skflog";
   const bool ok = run_simulation(s, out, error);
   std::remove(s.log_path.c_str());

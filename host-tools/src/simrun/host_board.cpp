@@ -110,7 +110,7 @@ HostBoardRun run_host_board(HostScalar scalar, const std::vector<uint8_t>& senso
                             bool heading_alignment) {
   return scalar == HostScalar::kFloat
              ? run<float>(sensor_bytes, host_bytes, max_frames, heading_alignment)
-             : run<Fixed32>(sensor_bytes, host_bytes, max_frames, false);  // not in Q7.24
+             : run<Fixed32>(sensor_bytes, host_bytes, max_frames, heading_alignment);
 }
 
 }  // namespace suitkf::simrun

@@ -16,8 +16,9 @@
 // a hinge's two sensors over a window; here recursively, per frame, on the device.
 //
 // Freestanding, static allocation; the samples are corrected in place before the filter's step.
-// Float and double; the variances (~1e-7 rad^2 per step) are below Q7.24's resolution, so the
-// fixed-point build does not run it.
+// Float, double and fixed point: the variances are held times kVarianceScale, 256 in fixed point
+// (a step's walk, 2.7e-7 rad^2, would be 4.5 of Q7.24's steps; scaled, 1160; the largest, the
+// start's 0.27 rad^2, scaled 69, within Q7.24's range of 128).
 #pragma once
 
 #include "suitkf/estimator/body_model.hpp"
@@ -56,6 +57,8 @@ struct HeadingSettings {
 template <class S, int N = kMaxSegments>
 class HeadingAlignment {
  public:
+  static constexpr float kVarianceScale = kIsFixedPoint<S> ? 256.0f : 1.0f;
+
   // Every hinge whose segment and parent carry a sensor, with the model's mountings and axes
   // (call again after a calibration changes them); every correction back to none.
   Status configure(const BodyModel<N>& model, const HeadingSettings& s) {
@@ -74,7 +77,7 @@ class HeadingAlignment {
       mount_[i] = Quat<S>(S(m[0]), S(m[1]), S(m[2]), S(m[3]));
       turn_c_[i] = S(1);
       turn_s_[i] = S(0);
-      variance_[i] = S(s.initial_sd_rad * s.initial_sd_rad);
+      variance_[i] = S(s.initial_sd_rad * s.initial_sd_rad * kVarianceScale);
       if (seg.parent == kNoParent || seg.joint.dof != 1 || !seg.has_sensor ||
           !model.segments[seg.parent].has_sensor)
         continue;
@@ -90,8 +93,8 @@ class HeadingAlignment {
         in_hinge = in_hinge || hinges_[k].parent == i || hinges_[k].child == i;
       if (in_hinge) sensors_[sensor_count_++] = i;
     }
-    process_ = S(s.walk_rad_per_sqrt_s * s.walk_rad_per_sqrt_s / s.rate_hz);
-    hinge_variance_ = S(s.hinge_sd_rad * s.hinge_sd_rad);
+    process_ = S(s.walk_rad_per_sqrt_s * s.walk_rad_per_sqrt_s / s.rate_hz * kVarianceScale);
+    hinge_variance_ = S(s.hinge_sd_rad * s.hinge_sd_rad * kVarianceScale);
     min_horizontal2_ = S(s.min_horizontal * s.min_horizontal);
     return Status::kOk;
   }
@@ -142,7 +145,8 @@ class HeadingAlignment {
   // (the sensor's heading error is -psi).
   S half_turn_cos(int i) const { return turn_c_[i]; }
   S half_turn_sin(int i) const { return turn_s_[i]; }
-  S variance(int i) const { return variance_[i]; }
+  // The correction's variance (rad^2).
+  double variance(int i) const { return math::to_double(variance_[i]) / kVarianceScale; }
 
  private:
   struct Hinge {
@@ -230,14 +234,14 @@ class HeadingAlignment {
   Quat<S> mount_[N];
   S turn_c_[N] = {};
   S turn_s_[N] = {};
-  S variance_[N] = {};
+  S variance_[N] = {};  // times kVarianceScale
   int sensors_[N] = {};  // the segments of a hinge, each once
   int sensor_count_ = 0;
   int observe_every_ = 1;
   int phase_ = 0;  // the first hinge observed in this frame
-  S process_ = S(0);
+  S process_ = S(0);   // times kVarianceScale
   S max_turn_ = S(0);  // rad per observation
-  S hinge_variance_ = S(0);
+  S hinge_variance_ = S(0);  // times kVarianceScale
   S min_horizontal2_ = S(0);
 };
 

@@ -36,8 +36,7 @@ class Estimation {
     settings_.rate_hz = config.rate_hz;
     constraint_settings_ = config.constraints;
     use_constraints_ = config.use_constraints;
-    // Not in fixed point: its variances are below Q7.24's resolution (heading_alignment.hpp).
-    heading_on_ = config.heading_alignment && !kIsFixedPoint<S>;
+    heading_on_ = config.heading_alignment;
     heading_settings_ = config.heading;
     heading_settings_.rate_hz = config.rate_hz;
     for (int i = 0; i < suit.count; ++i) {
