@@ -110,7 +110,7 @@ HostBoardRun run_host_board(HostScalar scalar, const std::vector<uint8_t>& senso
                             bool heading_alignment) {
   return scalar == HostScalar::kFloat
              ? run<float>(sensor_bytes, host_bytes, max_frames, heading_alignment)
-             : run<Fixed32>(sensor_bytes, host_bytes, max_frames, heading_alignment);
+             : run<Fixed32>(sensor_bytes, host_bytes, max_frames, false);  // estimation.hpp
 }
 
 }  // namespace suitkf::simrun

@@ -18,7 +18,8 @@
 // Freestanding, static allocation; the samples are corrected in place before the filter's step.
 // Float, double and fixed point: the variances are held times kVarianceScale, 256 in fixed point
 // (a step's walk, 2.7e-7 rad^2, would be 4.5 of Q7.24's steps; scaled, 1160; the largest, the
-// start's 0.27 rad^2, scaled 69, within Q7.24's range of 128).
+// start's 0.27 rad^2, scaled 69, within Q7.24's range of 128). The device loop leaves it off in
+// fixed point for now (firmware/estimation.hpp).
 #pragma once
 
 #include "suitkf/estimator/body_model.hpp"

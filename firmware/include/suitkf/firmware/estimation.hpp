@@ -36,7 +36,10 @@ class Estimation {
     settings_.rate_hz = config.rate_hz;
     constraint_settings_ = config.constraints;
     use_constraints_ = config.use_constraints;
-    heading_on_ = config.heading_alignment;
+    // Not in fixed point yet: the estimator runs there (heading_alignment_test: within 0.2 deg of
+    // double), but the M3 loop with it drifts from double by 1.24 deg RMS on the real suit
+    // recording (3 deg at the left arm), against 0.5 without it (firmware_qemu_mps2-an385_...).
+    heading_on_ = config.heading_alignment && !kIsFixedPoint<S>;
     heading_settings_ = config.heading;
     heading_settings_.rate_hz = config.rate_hz;
     for (int i = 0; i < suit.count; ++i) {
