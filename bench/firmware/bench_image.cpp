@@ -169,8 +169,9 @@ constexpr bool kForceQuatOnly = false;
 int main() {
   Options o;
   if (!read_options(&o)) {
-    sh::write("bench: usage: <image> step|empty WARMUP FRAMES [quat-only] [no-constraints] "
-             "[no-heading]\n");
+    sh::write(
+        "bench: usage: <image> step|empty WARMUP FRAMES [quat-only] [no-constraints] "
+        "[no-heading]\n");
     sh::exit(2);
   }
   const bool quat_only = o.quat_only || kForceQuatOnly;

@@ -4,13 +4,13 @@
 // observable, so that is what is checked.
 #include "suitkf/estimator/heading_alignment.hpp"
 
-#include "suitkf/estimator/fixed_point.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+
+#include "suitkf/estimator/fixed_point.hpp"
 
 namespace suitkf {
 namespace {

@@ -150,8 +150,8 @@ TEST(RotationModel, TheSeriesMatchTheClosedFormWhereTheyAreUsed) {
     const double t = kMaxRotationPerStepRad * i / 1000.0;
     const ClosedForm c = closed_form(t);
     const IncrementCoefficients<double> w = increment_series<double, true>(t * t);
-    wide = std::max({wide, std::abs(w.half_cos - c.half_cos), std::abs(w.s - c.s),
-                     std::abs(w.d - c.d)});
+    wide = std::max(
+        {wide, std::abs(w.half_cos - c.half_cos), std::abs(w.s - c.s), std::abs(w.d - c.d)});
     // From 0.02 rad: below it the closed form's own cancellation (d's) exceeds the truncation.
     if (t >= 0.02 && t <= math::series_below_rad<float>()) {
       const IncrementCoefficients<double> n = increment_series<double, false>(t * t);
@@ -160,7 +160,7 @@ TEST(RotationModel, TheSeriesMatchTheClosedFormWhereTheyAreUsed) {
     }
   }
   RecordProperty("wide_max_abs", std::to_string(wide * 1e9) + "e-9");
-  EXPECT_LT(wide, 2e-8);    // a third of Q7.24's step
+  EXPECT_LT(wide, 2e-8);     // a third of Q7.24's step
   EXPECT_LT(narrow, 1e-10);  // float's: far below its 6e-8 relative step
   // The closed form's d at 1 rad, against the old t^4 coefficient (1/53760) an error of 1.9e-5.
   const ClosedForm one = closed_form(1.0);

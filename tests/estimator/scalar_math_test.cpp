@@ -1,12 +1,13 @@
 // The scalar functions the filter's rotation vector stands on, against their definitions in
 // double.
+#include "suitkf/estimator/scalar_math.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "suitkf/estimator/fixed_point.hpp"
-#include "suitkf/estimator/scalar_math.hpp"
 
 namespace suitkf {
 namespace {
@@ -39,10 +40,10 @@ TEST(Atan2FirstQuadrant, TheAxesTheOriginAndNaN) {
   EXPECT_FLOAT_EQ(math::atan2_first_quadrant(1.0f, 0.0f), static_cast<float>(M_PI / 2));
   EXPECT_FLOAT_EQ(math::atan2_first_quadrant(2.0f, 2.0f), static_cast<float>(M_PI / 4));
   EXPECT_EQ(math::atan2_first_quadrant(0.0f, 0.0f), 0.0f);
-  EXPECT_TRUE(std::isnan(
-      math::atan2_first_quadrant(std::numeric_limits<float>::quiet_NaN(), 1.0f)));
-  EXPECT_TRUE(std::isnan(
-      math::atan2_first_quadrant(1.0f, std::numeric_limits<float>::quiet_NaN())));
+  EXPECT_TRUE(
+      std::isnan(math::atan2_first_quadrant(std::numeric_limits<float>::quiet_NaN(), 1.0f)));
+  EXPECT_TRUE(
+      std::isnan(math::atan2_first_quadrant(1.0f, std::numeric_limits<float>::quiet_NaN())));
 }
 
 // Double and fixed point keep their own atan2 (std's and the CORDIC).

@@ -1,5 +1,7 @@
 // suitkf bench heading's parts: a short clip looped into a long capture (loop_clip), and the bench
 // on a one-minute capture of the host board with heading walk, offsets and two disturbances.
+#include "suitkf/simrun/heading_bench.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,7 +11,6 @@
 
 #include "suitkf/bvh/bvh.hpp"
 #include "suitkf/simrun/clip_input.hpp"
-#include "suitkf/simrun/heading_bench.hpp"
 
 namespace suitkf::simrun {
 namespace {
@@ -21,7 +22,8 @@ double largest_step(const bvh::Clip& c, int first) {
   double worst = 0;
   const int n = c.channel_count();
   for (int f = first + 1; f < c.frame_count; ++f)
-    for (int k = 0; k < n; ++k) worst = std::max(worst, std::fabs(c.frame(f)[k] - c.frame(f - 1)[k]));
+    for (int k = 0; k < n; ++k)
+      worst = std::max(worst, std::fabs(c.frame(f)[k] - c.frame(f - 1)[k]));
   return worst;
 }
 
@@ -39,7 +41,8 @@ TEST(LoopClip, PlaysTheClipForwardAndBackWithoutAJump) {
   for (int k : {0, n - 1, n, 2 * (n - 1), 2 * (n - 1) + 5}) {
     const int m = k % (2 * (n - 1));
     const int source = 1 + (m < n ? m : 2 * (n - 1) - m);
-    for (int c = 0; c < channels; ++c) ASSERT_EQ(looped.frame(1 + k)[c], clip.frame(source)[c]) << k;
+    for (int c = 0; c < channels; ++c)
+      ASSERT_EQ(looped.frame(1 + k)[c], clip.frame(source)[c]) << k;
   }
   for (int c = 0; c < channels; ++c) EXPECT_EQ(looped.frame(0)[c], clip.frame(0)[c]);
   // Every step of the loop is one of the clip's: the reversals add none.

@@ -114,7 +114,8 @@ const char* const kOptions[] = {
     "--board",       "--protocol", "--transport", "--sensor-model", "--seed",
     "--report",      "--out",      "--log",       "--plot",         "--joints",
     "--elf",         "--qemu",     "--timeout-s", "--uncertainty",  "--weight",
-    "--first-frame", "--frames",   "--priority",  "--calibrate",    "--heading-alignment", "--loop-s"};
+    "--first-frame", "--frames",   "--priority",  "--calibrate",    "--heading-alignment",
+    "--loop-s"};
 
 bool parse(int argc, char** argv, Parsed* p, std::string* error) {
   for (int i = 0; i < argc; ++i) {

@@ -248,10 +248,11 @@ std::string heading_bench_table(const HeadingBenchOptions& o,
       if (j.off_last >= 0) std::snprintf(off, sizeof off, "%6.2f /%6.2f", j.off_first, j.off_last);
       const std::string rec =
           recovery_text(j.recovery_on_s) + " / " + recovery_text(j.recovery_off_s);
-      std::snprintf(line, sizeof line, "%-14s %3d %7.2f %6.2f /%6.2f %15s %6.2f /%6.2f %7.2f%s %13s\n",
-                    j.joint.c_str(), j.dof, j.clean_last, j.raw_first, j.raw_last, off,
-                    j.on_first, j.on_last, j.clean_last > 0 ? j.on_last / j.clean_last : 0.0,
-                    met ? " " : "*", rec == "- / -" ? "" : rec.c_str());
+      std::snprintf(line, sizeof line,
+                    "%-14s %3d %7.2f %6.2f /%6.2f %15s %6.2f /%6.2f %7.2f%s %13s\n",
+                    j.joint.c_str(), j.dof, j.clean_last, j.raw_first, j.raw_last, off, j.on_first,
+                    j.on_last, j.clean_last > 0 ? j.on_last / j.clean_last : 0.0, met ? " " : "*",
+                    rec == "- / -" ? "" : rec.c_str());
       out += line;
     }
   }

@@ -236,8 +236,7 @@ int run(const Args& a) {
     std::printf("  vs host Fixed32: %d Q14 values differ, max %.5f deg (tolerance: identical)\n",
                 f.bit_mismatches, f.max_deg);
     // Fixed point runs without the heading alignment (estimation.hpp): so does its reference.
-    const auto host_double =
-        run_host_loop<double>(stream.bytes, a.frames, before_start, 32, false);
+    const auto host_double = run_host_loop<double>(stream.bytes, a.frames, before_start, 32, false);
     const Comparison d = compare(poses, host_double, a.frames);
     std::printf(
         "  vs host double: RMS %.4f deg, max %.3f deg, %d status mismatches (tolerance: "

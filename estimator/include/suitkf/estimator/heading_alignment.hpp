@@ -235,13 +235,13 @@ class HeadingAlignment {
   Quat<S> mount_[N];
   S turn_c_[N] = {};
   S turn_s_[N] = {};
-  S variance_[N] = {};  // times kVarianceScale
+  S variance_[N] = {};   // times kVarianceScale
   int sensors_[N] = {};  // the segments of a hinge, each once
   int sensor_count_ = 0;
   int observe_every_ = 1;
-  int phase_ = 0;  // the first hinge observed in this frame
-  S process_ = S(0);   // times kVarianceScale
-  S max_turn_ = S(0);  // rad per observation
+  int phase_ = 0;            // the first hinge observed in this frame
+  S process_ = S(0);         // times kVarianceScale
+  S max_turn_ = S(0);        // rad per observation
   S hinge_variance_ = S(0);  // times kVarianceScale
   S min_horizontal2_ = S(0);
 };

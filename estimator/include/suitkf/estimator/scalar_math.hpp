@@ -47,11 +47,10 @@ __attribute__((always_inline)) inline S atan2_first_quadrant(S y, S x) {
     const bool reduce = num > kTanEighthPi * den;
     const float t = reduce ? (num - den) / (num + den) : num / den;
     const float z = t * t;
-    const float poly =
-        (((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z -
-         3.33329491539e-1f) *
-            z * t +
-        t;
+    const float poly = (((8.05374449538e-2f * z - 1.38776856032e-1f) * z + 1.99777106478e-1f) * z -
+                        3.33329491539e-1f) *
+                           z * t +
+                       t;
     const float a = reduce ? kQuarterPi + poly : poly;
     return swap ? kHalfPi - a : a;
   } else {
