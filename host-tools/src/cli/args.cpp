@@ -74,6 +74,19 @@ bool Args::to_whole(const std::string& name, const std::string& text, unsigned l
   return true;
 }
 
+std::vector<std::string> Args::split_list(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = text.find(separator, start);
+    const std::string item = text.substr(start, end == std::string::npos ? end : end - start);
+    if (!item.empty()) out.push_back(item);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
 bool Args::positionals(std::vector<std::string>* out, std::string* error) const {
   out->clear();
   for (const std::string& s : items_) {

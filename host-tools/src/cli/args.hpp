@@ -26,6 +26,8 @@ class Args {
   // refused, not rounded).
   static bool to_whole(const std::string& name, const std::string& text, unsigned long long max,
                        unsigned long long* out, std::string* error);
+  // "a,b,,c" -> {a, b, c}: a list option's items, empty ones dropped.
+  static std::vector<std::string> split_list(const std::string& text, char separator = ',');
   // What is left once options are taken: positionals, or an unknown option as an error.
   bool positionals(std::vector<std::string>* out, std::string* error) const;
 

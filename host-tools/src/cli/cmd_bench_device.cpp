@@ -24,19 +24,6 @@ constexpr const char* kUsage =
     "  mps2-an386 (the Cortex-M4F image in QEMU), 2 deg noise, seed 1; each row also with the\n"
     "  sensors mounted 20 deg off and suitkf sim --calibrate (--no-calibration: not)\n";
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (!part.empty()) out.push_back(part);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 std::vector<std::string> shipped_clips(const std::string& data_dir) {
   std::vector<std::string> clips;
   std::error_code ec;
@@ -70,9 +57,9 @@ int run_bench_device(int argc, char** argv) {
   if (!args.positionals(&rest, &error) || !rest.empty())
     return usage_error(error.empty() ? "unexpected arguments" : error);
   simrun::DeviceBenchOptions o;
-  if (boards) o.boards = split(*boards);
+  if (boards) o.boards = Args::split_list(*boards);
   o.calibration = !no_calibration;
-  o.clips = clips ? split(*clips) : shipped_clips(data_dir.value_or(SUITKF_DATA_DIR));
+  o.clips = clips ? Args::split_list(*clips) : shipped_clips(data_dir.value_or(SUITKF_DATA_DIR));
   if (o.clips.empty()) return usage_error("no clips");
   double v = 0;
   if (noise) {

@@ -24,19 +24,6 @@ constexpr const char* kUsage =
     "  gyro, 2 deg noise, seed 1; heading walk 0.3 deg/sqrt(s), offsets within +-30 deg, 30 deg\n"
     "  for 10 s on LeftLowerLeg and RightForeArm at half the capture\n";
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (!part.empty()) out.push_back(part);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 void say(const std::string& what) { std::fprintf(stderr, "  %s\n", what.c_str()); }
 
 int usage_error(const std::string& error) {
@@ -62,7 +49,7 @@ int run_bench_heading(int argc, char** argv) {
     return usage_error(error.empty() ? "unexpected arguments" : error);
   simrun::HeadingBenchOptions o;
   const std::string data = data_dir.value_or(SUITKF_DATA_DIR);
-  o.clips = clips ? split(*clips)
+  o.clips = clips ? Args::split_list(*clips)
                   : std::vector<std::string>{data + "/mocap/cmu/02_01.bvh",
                                              data + "/mocap/cmu/05_01.bvh"};
   if (o.clips.empty()) return usage_error("no clips");

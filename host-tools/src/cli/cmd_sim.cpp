@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "args.hpp"
 #include "commands.hpp"
 #include "suitkf/log/known_topologies.hpp"
 #include "suitkf/simrun/recording_input.hpp"
@@ -82,14 +83,6 @@ bool read_file(const std::string& path, std::string* text) {
 bool write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   return out && (out << text) && out.flush();
-}
-
-std::vector<std::string> split(const std::string& s, char c) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, c);)
-    if (!item.empty()) out.push_back(item);
-  return out;
 }
 
 bool to_number(const std::string& name, const std::string& text, double lo, double hi, double* out,
@@ -246,7 +239,7 @@ int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* 
   o->run.elf = option(p, "--elf", simrun::default_image_path(SUITKF_BUILD_DIR, *board));
   o->run.qemu = option(p, "--qemu", o->run.qemu);
   o->log_path = option(p, "--log", replace_extension(option(p, "--out"), ".skflog"));
-  *joints = split(option(p, "--joints", "LeftLeg,RightForeArm"), ',');
+  *joints = Args::split_list(option(p, "--joints", "LeftLeg,RightForeArm"));
   if (simrun::is_suit_recording(o->input) && !option(p, "--plot").empty()) {
     *error = "--plot draws the truth beside raw and filtered: it needs a clip, not a recording";
     return 2;

@@ -7,6 +7,13 @@
 
 namespace suitkf::simrun {
 
+std::string clip_name(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
 void loop_clip(bvh::Clip* clip, int first_frame, double seconds) {
   const int n = clip->frame_count - first_frame;
   const int want = static_cast<int>(std::ceil(seconds / clip->frame_time_s));

@@ -13,13 +13,6 @@
 namespace suitkf::simrun {
 namespace {
 
-std::string base_name(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = name.rfind('.');
-  return dot == std::string::npos ? name : name.substr(0, dot);
-}
-
 // One `suitkf sim` run; weight < 0 leaves the board's defaults.
 bool simulate(const DeviceBenchOptions& o, const std::string& clip, const BoardInfo& board,
               bool gyro, float weight, SimResult* out, std::string* error, bool calibrate = false) {
@@ -58,7 +51,7 @@ bool run_device_bench(const DeviceBenchOptions& o, std::vector<DeviceRow>* rows,
     for (const std::string& clip : o.clips) {
       for (const bool gyro : {false, true}) {
         DeviceRow row;
-        row.clip = base_name(clip);
+        row.clip = clip_name(clip);
         row.board = board_name;
         row.gyro = gyro;
         if (progress != nullptr)

@@ -15,13 +15,6 @@
 namespace suitkf::simrun {
 namespace {
 
-std::string base_name(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = name.rfind('.');
-  return dot == std::string::npos ? name : name.substr(0, dot);
-}
-
 int suit_segment(const std::string& name) {
   for (int i = 0; i < topologies::kSuit23Count; ++i)
     if (name == topologies::kSuit23[i].name) return i;
@@ -103,7 +96,7 @@ int sensed_ancestor(const SimResult& r, int joint) {
 
 bool capture(const HeadingBenchOptions& o, const std::string& clip, const BoardInfo& board,
              HeadingCapture* out, std::string* error, void (*progress)(const std::string&)) {
-  const std::string name = base_name(clip);
+  const std::string name = clip_name(clip);
   const bool host = board.name == std::string("host");
   auto say = [&](const char* what) {
     if (progress != nullptr) progress(name + " on " + board.name + ": " + what);

@@ -40,6 +40,9 @@ struct ClipInput {
 bool load_clip_input(const std::string& path, double board_rate_hz, int first_frame, ClipInput* out,
                      std::string* error, bool align_hinges = true, double loop_s = 0);
 
+// A clip's name in the benches' tables: its file name without directory and extension.
+std::string clip_name(const std::string& path);
+
 // A long capture from a short clip: frames [first_frame, end) played forward, then backward, and
 // so on (each reversal repeats no frame and is continuous in pose), until the frames from
 // first_frame on last `seconds`; a clip already as long is left alone.
