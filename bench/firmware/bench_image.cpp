@@ -5,12 +5,12 @@
 // the difference by the number of measured frames: what is left is the filter step alone.
 //
 // Its semihosting command line (QEMU -semihosting-config arg=...) says what to run:
-//   <image> step|empty WARMUP FRAMES [quat-only] [no-constraints] [no-heading]
+//   <image> step|empty WARMUP FRAMES [quat-only] [no-constraints] [heading]
 // WARMUP frames are stepped in both modes (the filter initialises on its first samples and its
 // gains settle), then FRAMES frames are prepared (input converted to the scalar, exactly the
 // same work in both modes) and stepped only in `step` mode. `quat-only` feeds the orientations
 // without the gyro; `no-constraints` configures the filter without its joint constraints;
-// `no-heading` without the heading alignment (heading_alignment.hpp, on on the float boards).
+// `heading` with the heading alignment (heading_alignment.hpp, an experiment off on the boards).
 //
 // Builds (bench/firmware/CMakeLists.txt): SUITKF_BENCH_FILTER_ours with S = float (Cortex-M4F) or
 // Fixed32 (Cortex-M3): firmware::Estimation, the device loop's own estimation state, set up as the
@@ -51,7 +51,7 @@ struct Options {
   uint32_t frames = 0;
   bool quat_only = false;
   bool constraints = true;
-  bool heading = true;
+  bool heading = false;
 };
 
 bool equal(const char* a, const char* b) {
@@ -100,8 +100,8 @@ bool read_options(Options* o) {
       o->quat_only = true;
     } else if (equal(words[i], "no-constraints")) {
       o->constraints = false;
-    } else if (equal(words[i], "no-heading")) {
-      o->heading = false;
+    } else if (equal(words[i], "heading")) {
+      o->heading = true;
     } else {
       return false;
     }
@@ -157,7 +157,7 @@ firmware::Estimation<Scalar, kN> g_estimation;
 bool configure(const Options& o) {
   firmware::LoopConfig c = boards::board_loop_config("bench");
   c.use_constraints = o.constraints;
-  c.heading_alignment = c.heading_alignment && o.heading;
+  c.heading_alignment = o.heading;
   return g_estimation.configure(boards::kSuit, c) == Status::kOk;
 }
 void step() { g_estimation.step(g_input); }
@@ -171,7 +171,7 @@ int main() {
   if (!read_options(&o)) {
     sh::write(
         "bench: usage: <image> step|empty WARMUP FRAMES [quat-only] [no-constraints] "
-        "[no-heading]\n");
+        "[heading]\n");
     sh::exit(2);
   }
   const bool quat_only = o.quat_only || kForceQuatOnly;

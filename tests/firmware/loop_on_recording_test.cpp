@@ -43,7 +43,6 @@ TEST(LoopOnRecording, PoseFramesEqualTheFilterRunDirectlyOnTheSameSamples) {
   FilterSettings settings = config.filter;
   settings.rate_hz = config.rate_hz;
   ASSERT_EQ(filter.configure(&model, settings, &constraints), Status::kOk);
-  ASSERT_TRUE(config.heading_alignment);
   static HeadingAlignment<float, N> heading;
   HeadingSettings heading_settings = config.heading;
   heading_settings.rate_hz = config.rate_hz;
@@ -62,7 +61,7 @@ TEST(LoopOnRecording, PoseFramesEqualTheFilterRunDirectlyOnTheSameSamples) {
           Vec3<float>(float(x.gyr_rad_s[0]), float(x.gyr_rad_s[1]), float(x.gyr_rad_s[2]));
       o.flags = kHasOrientation | kHasRate;
     }
-    heading.step(&in);
+    if (config.heading_alignment) heading.step(&in);
     filter.step(in);
     const protocol::PoseFrame& p = poses[r];
     ASSERT_EQ(p.sequence, static_cast<uint32_t>(r));

@@ -159,9 +159,10 @@ TEST(SimHost, ABadBoardOrProtocolIsAnInputErrorBeforeAnythingRuns) {
 namespace suitkf::simrun {
 namespace {
 
-// The heading alignment (on on the float boards) through the device loop: every sensor turned
-// about the vertical by up to 30 deg, which the filter alone passes through (a knee 31 deg off);
-// with the alignment the knees and elbows come back near the run without heading errors.
+// The heading alignment (an experiment of board host, off on the boards) through the device loop:
+// every sensor turned about the vertical by up to 30 deg, which the filter alone passes through (a
+// knee 31 deg off); with the alignment the knees and elbows come back near the run without heading
+// errors.
 TEST(SimHost, TheHeadingAlignmentRemovesSensorHeadingErrorsAtTheHinges) {
   std::string error;
   const SimOptions clean = host_options(3, "sim_host_heading_clean");
@@ -171,9 +172,9 @@ TEST(SimHost, TheHeadingAlignmentRemovesSensorHeadingErrorsAtTheHinges) {
   o.constraint_weight = -1;  // the boards' defaults
   ASSERT_TRUE(set_suit_sensor_param("heading-offset-deg", "30", &o.model, &error)) << error;
   SimResult off, on;
-  ASSERT_TRUE(run_simulation(o, &on, &error)) << error;
-  o.run.heading_alignment = false;
   ASSERT_TRUE(run_simulation(o, &off, &error)) << error;
+  o.run.heading_alignment = true;
+  ASSERT_TRUE(run_simulation(o, &on, &error)) << error;
   auto joint = [](const SimResult& r, const std::string& name) {
     for (const JointError& j : r.figures.joints)
       if (j.joint == name) return j.filtered_deg;

@@ -52,8 +52,8 @@ constexpr const char* kSimUsage =
     "  --timeout-s S      give up on QEMU after S seconds (default 600)\n"
     "  --uncertainty U    SetUncertainty(all segments) on the device before Start\n"
     "  --weight W         SetConstraintWeight(all segments) on the device before Start\n"
-    "  --heading-alignment on|off  each sensor's heading error estimated through the hinges\n"
-    "                     (default on, as the float boards run it); off: board host only\n"
+    "  --heading-alignment on|off  board host only, an experiment (off on the boards): each\n"
+    "                     sensor's heading error estimated through the hinges\n"
     "  --calibrate t-pose the wearer calibrates first: 2 s in the clip skeleton's T-pose with\n"
     "                     CalibrateMounting(T-pose) sent after Start (the device averages 1 s\n"
     "                     of it), then 1 s turning into the clip; the suit's segment frames\n"
@@ -222,8 +222,8 @@ int configure(const Parsed& p, simrun::SimOptions* o, std::vector<std::string>* 
       return 2;
     }
     o->run.heading_alignment = v == "on";
-    if (!o->run.heading_alignment && o->board != "host") {
-      *error = "--heading-alignment off: board 'host' only (the images run the boards' default)";
+    if (o->run.heading_alignment && o->board != "host") {
+      *error = "--heading-alignment on is an experiment of the board 'host' only";
       return 2;
     }
   }

@@ -187,6 +187,12 @@ bool run_heading_bench(const HeadingBenchOptions& o, std::vector<HeadingCapture>
     *error = "unknown board '" + o.board + "'";
     return false;
   }
+  if (board->name != std::string("host")) {
+    *error = "board '" + o.board +
+             "': the images do not run the heading alignment (off on the "
+             "boards); bench heading runs board host";
+    return false;
+  }
   for (const std::string& s : o.disturbed) {
     if (suit_segment(s) < 0) {
       *error = "unknown suit segment '" + s + "'";

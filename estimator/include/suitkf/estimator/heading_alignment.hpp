@@ -70,6 +70,7 @@ class HeadingAlignment {
     max_turn_ = S(s.max_turn_rad_per_s * static_cast<float>(s.observe_every) / s.rate_hz);
     observe_every_ = s.observe_every;
     phase_ = 0;
+    started_ = false;
     count_ = model.count;
     hinge_count_ = 0;
     for (int i = 0; i < count_; ++i) {
@@ -130,8 +131,11 @@ class HeadingAlignment {
   void step(FrameInput<S, N>* in) {
     for (int k = 0; k < hinge_count_; ++k) {
       Hinge& h = hinges_[k];
-      if (!h.acquired && h.observed) h.acquired = observe(h, *in, false);
+      // Only the filter's first frame takes an offset at once; a hinge first seen later (a
+      // sensor silent at the start) turns at the limit like any other.
+      if (!h.acquired && h.observed) h.acquired = observe(h, *in, started_);
     }
+    started_ = true;
     for (int k = 0; k < sensor_count_; ++k) {
       const int i = sensors_[k];
       variance_[i] += process_;
@@ -239,6 +243,7 @@ class HeadingAlignment {
   int sensors_[N] = {};  // the segments of a hinge, each once
   int sensor_count_ = 0;
   int observe_every_ = 1;
+  bool started_ = false;  // a frame stepped since the configure
   int phase_ = 0;            // the first hinge observed in this frame
   S process_ = S(0);         // times kVarianceScale
   S max_turn_ = S(0);        // rad per observation

@@ -38,8 +38,8 @@ struct BoardRunOptions {
   double rate_hz = 100;
   uint32_t frames = 0;
   int priority = 0;  // kLinux: > 0 runs the board's loop SCHED_FIFO at it (--priority)
-  // kHost: LoopConfig::heading_alignment as the boards run it (on), or off to compare.
-  bool heading_alignment = true;
+  // kHost, an experiment: the loop with LoopConfig::heading_alignment on (off on the boards).
+  bool heading_alignment = false;
 };
 
 struct BoardRun {

@@ -25,6 +25,6 @@ struct HostBoardRun {
 // max_frames bounds the run (a stream that never ends).
 HostBoardRun run_host_board(HostScalar scalar, const std::vector<uint8_t>& sensor_bytes,
                             const std::vector<uint8_t>& host_bytes, uint32_t max_frames,
-                            bool heading_alignment = true);
+                            bool heading_alignment = false);
 
 }  // namespace suitkf::simrun

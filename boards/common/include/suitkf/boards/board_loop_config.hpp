@@ -16,9 +16,11 @@ inline firmware::LoopConfig board_loop_config(const char* board_name, uint16_t b
   c.diagnostics_every_frames = 100;
   c.run_without_host = false;
   c.use_constraints = true;
-  // Each sensor's heading error through the hinges (heading_alignment.hpp; fixed point leaves
-  // it off, estimation.hpp).
-  c.heading_alignment = true;
+  // Each sensor's heading error through the hinges (heading_alignment.hpp): off. On an
+  // uncalibrated suit it takes mounting errors for heading (17-28 deg on the real recording),
+  // and where a start's samples come late (sensor_faults_qemu_test) it takes them frames later
+  // than the clean run: the boards run it once it acts on calibrated mountings only.
+  c.heading_alignment = false;
   c.filter = worn_suit_filter_settings(kSuitSensorNoiseDeg, kSuitRateHz);
   c.constraints = worn_suit_constraint_settings();
   c.board.name = board_name;
